@@ -116,6 +116,7 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
     std::string schemeName;
     std::optional<Series> refDx, refDy;
     Real relaxation = 0.2;
+    bool twoSided = false;
     try {
         settings = readSettings(config);
         fluidSetup = buildFluidCase(config);
@@ -129,6 +130,18 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
         scheme = readScheme(config, schemeName);
         relaxation = config.real("coupling.acceleration_relaxation", relaxation, 1e-3, 1.0,
                                  "a relaxation factor in (0, 1] (1: Z19 as written)");
+        twoSided = config.boolean("coupling.two_sided_dummies", twoSided);
+        // The interface geometry (side normals, Antoci's and He's surface) is checked here so
+        // that a body it cannot describe is a bad input, not a failure after output began.
+        if (twoSided || scheme->info().needsSurface) {
+            try {
+                (void)InterfaceGeometry(solidSetup.particles.initialPosition, solidSetup.dx);
+            } catch (const InputError& e) {
+                config.fail(twoSided ? "coupling.two_sided_dummies" : "coupling.scheme",
+                            std::string(e.what()) +
+                                (twoSided ? " (set coupling.two_sided_dummies = false)" : ""));
+            }
+        }
         std::optional<StillWater> water;
         if (fluidSetup.fluid.size() > 0)
             water = StillWater{fluidSetup.water.lo[0], fluidSetup.water.hi[0],
@@ -167,7 +180,7 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
     SolidSolver solid(std::move(solidSetup.particles), solidSetup.material, solidSetup.dx,
                       solidSetup.params);
     const SchemeInfo info = scheme->info();
-    CoupledStepper stepper(fluid, solid, std::move(scheme), relaxation);
+    CoupledStepper stepper(fluid, solid, std::move(scheme), relaxation, twoSided);
     const std::size_t nFluid = fluid.particles().size(), nSolid = solid.particles().size();
 
     // The tip series (first tip_dx / tip_dy probe) are kept for the error measure.
@@ -199,6 +212,7 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
     report.set("scheme_citation", info.citation);
     report.set("scheme_conserves_momentum", info.conservesMomentum);
     report.set("acceleration_relaxation", relaxation);
+    report.set("two_sided_dummies", twoSided);
     report.set("fluid_particles", static_cast<long long>(nFluid));
     report.set("solid_particles", static_cast<long long>(nSolid));
     report.set("clamped_particles", static_cast<long long>(clamped));

@@ -9,7 +9,8 @@
 namespace floe {
 
 CoupledStepper::CoupledStepper(FluidSolver& fluid, SolidSolver& solid,
-                               std::unique_ptr<InterfaceScheme> scheme, Real accelerationRelaxation)
+                               std::unique_ptr<InterfaceScheme> scheme, Real accelerationRelaxation,
+                               bool twoSidedDummies)
     : fluid_(fluid), solid_(solid), scheme_(std::move(scheme)),
       relaxation_(accelerationRelaxation) {
     if (!scheme_) throw InputError("coupled stepper: no interface scheme");
@@ -37,8 +38,12 @@ CoupledStepper::CoupledStepper(FluidSolver& fluid, SolidSolver& solid,
             b.acceleration[i] = meanAcceleration_[i];
         }
     };
-    if (scheme_->info().needsSurface)
+    if (scheme_->info().needsSurface || twoSidedDummies)
         geometry_ = InterfaceGeometry(s.initialPosition, solid_.spacing());
+    if (twoSidedDummies) {
+        dummy_.sideNormal.assign(n, Vec::Zero());
+        dummy_.backPressure.assign(n, 0.0);
+    }
     // Pairs within the fluid support, plus one solid spacing so that schemes may evaluate the
     // fluid at points up to a spacing off a solid particle (Antoci 2007's interface points).
     radius_ = fluid_.kernel().support() + solid_.spacing();
@@ -56,6 +61,10 @@ void CoupledStepper::fillLayer() {
     }
     layerT0_ = fluid_.time();
     if (!geometry_.empty()) geometry_.update(s.position);
+    if (dummy_.twoSided())
+        for (std::size_t i = 0; i < s.size(); ++i)
+            dummy_.sideNormal[i] =
+                geometry_.normal()[static_cast<std::size_t>(geometry_.surfaceOf()[i])];
 }
 
 void CoupledStepper::rebuildLists() {

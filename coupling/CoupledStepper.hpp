@@ -55,8 +55,12 @@ class CoupledStepper {
     /// fluid must not have been initialised yet). Throws InputError when the scheme needs an
     /// interface geometry the solid cannot give.
     /// `accelerationRelaxation` ω in (0, 1] (see above); InputError outside.
+    /// `twoSidedDummies`: give the layer side normals (BoundaryParticles::sideNormal, from the
+    /// interface geometry, so 2-D convex lattice bodies only) so that fluid on one face of a
+    /// solid thinner than 2h_f does not see the other face's pressure (docs/NUMERICS.md,
+    /// "Thin solids"). Off: one pressure per dummy, as in Z19.
     CoupledStepper(FluidSolver& fluid, SolidSolver& solid, std::unique_ptr<InterfaceScheme> scheme,
-                   Real accelerationRelaxation = 1.0);
+                   Real accelerationRelaxation = 1.0, bool twoSidedDummies = false);
 
     /// Fill the dummy layer and initialise the fluid at t0.
     void initialise(Real t0 = 0.0);

@@ -79,6 +79,20 @@ InterfaceGeometry::InterfaceGeometry(std::span<const Vec> reference, Real dx) : 
         normal_.resize(m);
         length_.resize(m);
         update(reference);
+        oppositeOf_.assign(surfaceOf_.begin(), surfaceOf_.end());
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec& ni = normal_[static_cast<std::size_t>(surfaceOf_[i])];
+            Real best = std::numeric_limits<Real>::max();
+            for (std::size_t k = 0; k < m; ++k) {
+                if (normal_[k].dot(ni) >= 0.0) continue; // same side
+                const Real d2 =
+                    (reference[i] - reference[static_cast<std::size_t>(loop_[k])]).squaredNorm();
+                if (d2 < best) {
+                    best = d2;
+                    oppositeOf_[i] = static_cast<Index>(k);
+                }
+            }
+        }
     }
 }
 

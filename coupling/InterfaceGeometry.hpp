@@ -37,6 +37,11 @@ class InterfaceGeometry {
     const Field<Index>& surfaceOf() const { return surfaceOf_; }
     /// For every solid particle: its depth a in layers below that surface particle (0 on it).
     const Field<Index>& depth() const { return depth_; }
+    /// For every solid particle: the loop position of the nearest surface particle on the far
+    /// side, i.e. whose (reference) normal points against that of surfaceOf(): across a plate,
+    /// the particle on the other face of the same row. Two-sided dummies take the pressure
+    /// seen from behind from it (Antoci 2007's interface pressure).
+    const Field<Index>& oppositeOf() const { return oppositeOf_; }
     Real spacing() const { return dx_; }
     bool empty() const { return loop_.empty(); }
 
@@ -47,6 +52,7 @@ class InterfaceGeometry {
     Field<Real> length_;
     Field<Index> surfaceOf_;
     Field<Index> depth_;
+    Field<Index> oppositeOf_;
 };
 
 } // namespace floe

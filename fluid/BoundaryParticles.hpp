@@ -39,6 +39,16 @@ struct BoundaryParticles {
     /// Ask the fluid solver to fill `force` in every force pass.
     bool recordForce = false;
 
+    /// Two-sided dummies, for solids thinner than the fluid kernel's reach (2h): empty, or one
+    /// outward unit normal per particle (that of its nearest face). A fluid particle i in front
+    /// of dummy j, (x_i − x_j)·n_j ≥ 0, sees `pressure[j]`; one behind it sees
+    /// `backPressure[j]`. With PressureSource::Adami the solver extrapolates each from the fluid
+    /// on its own side, so fluid on one face of a thin plate never sees the other face's
+    /// pressure through the plate. The same choice is made pair by pair in `force`.
+    Field<Vec> sideNormal;
+    Field<Real> backPressure;
+    bool twoSided() const { return !sideNormal.empty(); }
+
     std::size_t size() const { return position.size(); }
 
     template <class F> void visitFields(F&& f) {

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace floe {
 
@@ -25,6 +27,13 @@ class ScopedTimer {
     double& acc_;
     double t0_;
 };
+
+/// The pressure fluid particle i sees on boundary particle j, r_ij = x_i − x_j: the front or
+/// the back pressure of a two-sided set (BoundaryParticles::sideNormal), else the one pressure.
+inline Real sidePressure(const BoundaryParticles& s, Index j, const Vec& rij, bool sided) {
+    if (sided && rij.dot(s.sideNormal[j]) < 0.0) return s.backPressure[j];
+    return s.pressure[j];
+}
 
 std::string vecString(const Vec& v) {
     std::ostringstream s;
@@ -137,10 +146,22 @@ void FluidSolver::updatePressures() {
         volume_[i] = p_.mass[i] / p_.density[i];
     }
     for (auto& b : boundaries_) {
-        if (b.set->pressureSource != BoundaryParticles::PressureSource::Adami) continue;
-        extrapolateAdamiPressure({b.set->position, b.set->acceleration, p_.position, p_.pressure,
-                                  p_.density, b.boundaryToFluid, kernel_, params_.gravity},
-                                 b.set->pressure);
+        BoundaryParticles& s = *b.set;
+        if (s.twoSided()) {
+            if (s.sideNormal.size() != s.size())
+                throw std::invalid_argument("boundary set '" + s.name +
+                                            "': one side normal per particle is needed");
+            if (s.pressureSource == BoundaryParticles::PressureSource::Adami)
+                s.backPressure.resize(s.size());
+            else if (s.backPressure.size() != s.size())
+                throw std::invalid_argument("boundary set '" + s.name +
+                                            "': two-sided with an external pressure needs "
+                                            "one back pressure per particle");
+        }
+        if (s.pressureSource != BoundaryParticles::PressureSource::Adami) continue;
+        extrapolateAdamiPressure({s.position, s.acceleration, p_.position, p_.pressure, p_.density,
+                                  b.boundaryToFluid, kernel_, params_.gravity, s.sideNormal},
+                                 s.pressure, s.backPressure);
     }
 }
 
@@ -187,14 +208,14 @@ void FluidSolver::forcePass(std::span<const Vec> extraAcceleration) {
         }
         for (const auto& b : boundaries_) {
             const BoundaryParticles& s = *b.set;
+            const bool sided = s.twoSided();
             for (Index j : b.fluidToBoundary.of(static_cast<std::size_t>(i))) {
                 const Vec rij = xi - s.position[j];
                 const Real r2 = rij.squaredNorm();
                 if (r2 >= support2) continue;
+                const Real pJ = sidePressure(s, j, rij, sided);
                 // NUMERICS §2: −Σ_j (V_j/ρ_i)(p_i + p_j) ∇_i W_ij; free slip, no viscosity.
-                acc -= (kernel_.dWdrOverR(std::sqrt(r2)) * s.volume[j] * (pI + s.pressure[j]) *
-                        invRhoI) *
-                       rij;
+                acc -= (kernel_.dWdrOverR(std::sqrt(r2)) * s.volume[j] * (pI + pJ) * invRhoI) * rij;
             }
         }
         acc += g;
@@ -219,15 +240,16 @@ void FluidSolver::recordBoundaryForces() {
         if (!s.recordForce) continue;
         s.force.resize(s.size());
         const auto nb = static_cast<std::ptrdiff_t>(s.size());
+        const bool sided = s.twoSided();
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t j = 0; j < nb; ++j) {
             const Vec xj = s.position[j];
-            const Real pJ = s.pressure[j];
             Vec f = Vec::Zero();
             for (Index i : b.boundaryToFluid.of(static_cast<std::size_t>(j))) {
                 const Vec rij = p_.position[i] - xj;
                 const Real r2 = rij.squaredNorm();
                 if (r2 >= support2) continue;
+                const Real pJ = sidePressure(s, static_cast<Index>(j), rij, sided);
                 f += (kernel_.dWdrOverR(std::sqrt(r2)) * volume_[i] * (p_.pressure[i] + pJ)) * rij;
             }
             s.force[j] = s.volume[j] * f;

@@ -23,9 +23,14 @@ struct AdamiInputs {
     const NeighbourList& dummyToFluid; ///< for each dummy, its fluid neighbours
     const WendlandC2& kernel;
     Vec gravity;
+    /// Empty, or one outward normal per dummy (BoundaryParticles::sideNormal): then the fluid in
+    /// front, (x_f − x_w)·n_w ≥ 0, gives the pressure and the fluid behind the back pressure.
+    std::span<const Vec> dummyNormal = {};
 };
 
-/// Pressure of every dummy particle; zero where no fluid is near.
-void extrapolateAdamiPressure(const AdamiInputs& in, std::span<Real> dummyPressure);
+/// Pressure of every dummy particle; zero where no fluid is near. With normals, also the
+/// pressure seen from behind (`backPressure`, same size), each from its own side's fluid only.
+void extrapolateAdamiPressure(const AdamiInputs& in, std::span<Real> dummyPressure,
+                              std::span<Real> backPressure = {});
 
 } // namespace floe

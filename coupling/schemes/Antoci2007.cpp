@@ -10,7 +10,7 @@ SchemeInfo Antoci2007::info() const {
             true};
 }
 
-const Field<Real>& Antoci2007::interfacePressure(const InterfaceState& state) {
+const Field<Real>& Antoci2007::interfacePressure(const InterfaceState& state, bool oneSided) {
     const InterfaceGeometry& g = state.geometry;
     const std::size_t m = g.loop().size();
     points_.resize(m);
@@ -18,7 +18,8 @@ const Field<Real>& Antoci2007::interfacePressure(const InterfaceState& state) {
         points_[k] = state.solid.position[static_cast<std::size_t>(g.loop()[k])] +
                      (0.5 * state.solidSpacing) * g.normal()[k];
     samples_.resize(m);
-    sampleFluid(points_, state.fluid, state.eos, state.kernel, grid_, samples_);
+    sampleFluid(points_, state.fluid, state.eos, state.kernel, grid_, samples_,
+                oneSided ? std::span<const Vec>(g.normal()) : std::span<const Vec>());
     pInt_.resize(m);
     for (std::size_t k = 0; k < m; ++k)
         pInt_[k] = 2.0 * samples_[k].sumVpW;
@@ -28,17 +29,22 @@ const Field<Real>& Antoci2007::interfacePressure(const InterfaceState& state) {
 void Antoci2007::fillDummyLayer(const InterfaceState& state, BoundaryParticles& dummy) {
     dummy.pressureSource = BoundaryParticles::PressureSource::External;
     dummy.recordForce = true;
-    const Field<Real>& p = interfacePressure(state);
+    const bool sided = dummy.twoSided();
+    const Field<Real>& p = interfacePressure(state, sided);
     const Field<Index>& surfaceOf = state.geometry.surfaceOf();
     for (std::size_t i = 0; i < dummy.size(); ++i)
         dummy.pressure[i] = p[static_cast<std::size_t>(surfaceOf[i])];
+    if (!sided) return;
+    const Field<Index>& opposite = state.geometry.oppositeOf();
+    for (std::size_t i = 0; i < dummy.size(); ++i)
+        dummy.backPressure[i] = p[static_cast<std::size_t>(opposite[i])];
 }
 
-void Antoci2007::computeSolidLoad(const InterfaceState& state, const BoundaryParticles&,
+void Antoci2007::computeSolidLoad(const InterfaceState& state, const BoundaryParticles& dummy,
                                   std::span<Vec> force) {
     std::fill(force.begin(), force.end(), Vec::Zero());
     const InterfaceGeometry& g = state.geometry;
-    const Field<Real>& p = interfacePressure(state);
+    const Field<Real>& p = interfacePressure(state, dummy.twoSided());
     for (std::size_t k = 0; k < g.loop().size(); ++k)
         force[static_cast<std::size_t>(g.loop()[k])] = -(p[k] * g.length()[k]) * g.normal()[k];
 }

@@ -21,6 +21,12 @@
 /// - Fluid side: the whole layer is PressureSource::External; each solid particle carries the
 ///   p_int of its surface particle (geometry.surfaceOf()), evaluated at the start of the step.
 ///   The load is evaluated again from the fluid after the step.
+/// - Two-sided dummies (coupling.two_sided_dummies, for solids thinner than 2h_f): a layer
+///   particle shows the fluid in front of it the p_int of its own surface particle and the
+///   fluid behind it the p_int of the surface particle on the far side
+///   (InterfaceGeometry::oppositeOf), and the interface sums read only the fluid in front of
+///   the interface point — the one-sided sum the factor 2 assumes. Off, the sums take every
+///   fluid particle within the support, which on a thin plate includes the far face's water.
 /// - p_int is not clamped at zero: a fluid under tension near the solid pulls on it, as it does
 ///   through the Adami dummies of the other schemes (Z19's included).
 /// - The fluid's pressure reaction on the layer is recorded (recordForce) only so that the
@@ -48,7 +54,8 @@ class Antoci2007 final : public InterfaceScheme {
                           std::span<Vec> force) override;
 
     /// p_int,k for every loop position k of state.geometry, from the fluid as it is now.
-    const Field<Real>& interfacePressure(const InterfaceState& state);
+    /// `oneSided`: sum only the fluid in front of each interface point (two-sided dummies).
+    const Field<Real>& interfacePressure(const InterfaceState& state, bool oneSided = false);
 
   private:
     CellGrid grid_;

@@ -5,7 +5,9 @@
 namespace floe {
 
 void sampleFluid(std::span<const Vec> points, const FluidParticles& fluid, const TaitEos& eos,
-                 const WendlandC2& kernel, CellGrid& grid, std::span<FluidSample> out) {
+                 const WendlandC2& kernel, CellGrid& grid, std::span<FluidSample> out,
+                 std::span<const Vec> frontOf) {
+    const bool sided = !frontOf.empty();
     for (auto& s : out)
         s = FluidSample{};
     if (points.empty()) return;
@@ -23,6 +25,7 @@ void sampleFluid(std::span<const Vec> points, const FluidParticles& fluid, const
             const Vec r = points[static_cast<std::size_t>(k)] - xb;
             const Real r2 = r.squaredNorm();
             if (r2 >= support2) return;
+            if (sided && r.dot(frontOf[static_cast<std::size_t>(k)]) > 0.0) return; // behind
             if (!any) {
                 p = eos.pressure(rho);
                 V = fluid.mass[b] / rho;

@@ -25,7 +25,11 @@ struct FluidSample {
 
 /// Fill `out[k]` for every `points[k]`. The fluid pressure is taken from the EOS at the current
 /// density (the stored pressure may predate the last density update), V_b = m_b/ρ_b.
+/// With `frontOf` (one outward normal per point), only the fluid in front of each point,
+/// (r_b − x_k)·n_k ≥ 0, is summed: a point on one face of a solid thinner than the kernel's
+/// reach then does not read the fluid on the other face.
 void sampleFluid(std::span<const Vec> points, const FluidParticles& fluid, const TaitEos& eos,
-                 const WendlandC2& kernel, CellGrid& grid, std::span<FluidSample> out);
+                 const WendlandC2& kernel, CellGrid& grid, std::span<FluidSample> out,
+                 std::span<const Vec> frontOf = {});
 
 } // namespace floe

@@ -30,7 +30,9 @@ void He2017::computeSolidLoad(const InterfaceState& state, const BoundaryParticl
         points_[k] = state.solid.position[static_cast<std::size_t>(g.loop()[k])] +
                      (offset_ * state.solidSpacing) * g.normal()[k];
     samples_.resize(m);
-    sampleFluid(points_, state.fluid, state.eos, state.kernel, grid_, samples_);
+    // Two-sided dummies: the sampling point reads only the fluid in front of it.
+    sampleFluid(points_, state.fluid, state.eos, state.kernel, grid_, samples_,
+                dummy.twoSided() ? std::span<const Vec>(g.normal()) : std::span<const Vec>());
     for (std::size_t k = 0; k < m; ++k) {
         const FluidSample& s = samples_[k];
         if (!(s.sumW > 0.0)) continue; // no fluid near: no load

@@ -27,6 +27,10 @@
 ///   the load is 1.025 and 1.012 ρgHL, the ½ d offset above. The scheme has no way of telling
 ///   a wall-covered surface from a wetted one (it sees only fluid and solid), so this is
 ///   reported, not patched (tests/coupling/SchemeMeasureTest.cpp).
+/// - Two-sided dummies (coupling.two_sided_dummies): p_k is then the pressure the layer shows
+///   the fluid in front of particle k, i.e. extrapolated from the water on k's own face only,
+///   and the offset sampling reads only the fluid in front of the point. Off, on a plate
+///   thinner than 2h_f the dry face's p_k includes the wet face's water.
 /// - The pairwise pressure reaction is recorded (recordForce) only for the momentum report:
 ///   the load is not the reaction of what the fluid received, so momentum is not conserved
 ///   pair by pair.

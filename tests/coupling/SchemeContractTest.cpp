@@ -9,20 +9,28 @@
 
 #include <map>
 #include <sstream>
+#include <tuple>
 
 using namespace floe;
 using namespace floe::test;
 
 namespace {
 
-std::vector<std::string> registered() {
-    std::vector<std::string> names;
+/// Every scheme, with one pressure per dummy and with two-sided dummies
+/// (coupling.two_sided_dummies): the contract holds either way.
+std::vector<std::tuple<std::string, bool>> registered() {
+    std::vector<std::tuple<std::string, bool>> v;
     for (const auto& e : schemeTable())
-        names.push_back(e.name);
-    return names;
+        for (bool twoSided : {false, true})
+            v.emplace_back(e.name, twoSided);
+    return v;
 }
 
-class SchemeContract : public ::testing::TestWithParam<std::string> {};
+class SchemeContract : public ::testing::TestWithParam<std::tuple<std::string, bool>> {
+  protected:
+    const std::string& scheme() const { return std::get<0>(GetParam()); }
+    bool twoSided() const { return std::get<1>(GetParam()); }
+};
 
 /// A still column H × L on a clamped plate that forms the tank's floor (and runs on under the
 /// two side walls, so that the walls carry none of the column's weight).
@@ -40,9 +48,9 @@ struct ColumnOnPlate {
         return SolidSolver(std::move(s), ElasticMaterial(1e7, 0.3, 1000.0), dxs, solidParams(g));
     }
 
-    ColumnOnPlate(const std::string& scheme, Real dxs)
+    ColumnOnPlate(const std::string& scheme, Real dxs, bool twoSided)
         : fluid(fluidParams(dx, g), fluidBlock(0.0, L, 0.0, H, dx, eos, g)), solid(makeSolid(dxs)),
-          stepper((addWalls(fluid), fluid), solid, makeScheme(scheme)) {}
+          stepper((addWalls(fluid), fluid), solid, makeScheme(scheme), 1.0, twoSided) {}
 
     static void addWalls(FluidSolver& f) {
         f.addBoundary(wallBlock("left", -3 * dx, 0.0, 0.0, H + 0.1, dx));
@@ -58,7 +66,7 @@ TEST_P(SchemeContract, NoFluidNearGivesZeroLoad) {
     // A free plate 0.1 m to the right of the water, beyond every kernel support.
     SolidParticles s = PlateBuilder::rectangle(vec2(0.3, 0.0), vec2(0.4, 0.02), 0.005, 1000.0);
     SolidSolver solid(std::move(s), ElasticMaterial(1e6, 0.3, 1000.0), 0.005, solidParams(0.0));
-    CoupledStepper stepper(fluid, solid, makeScheme(GetParam()));
+    CoupledStepper stepper(fluid, solid, makeScheme(scheme()), 1.0, twoSided());
     stepper.initialise();
     for (int k = 0; k < 3; ++k) {
         const auto r = stepper.step(0.5 * stepper.stableTimeStep());
@@ -91,7 +99,7 @@ TEST_P(SchemeContract, StillColumnLoadsPlateWithRhoGH) {
     std::ostringstream measured;
     bool within = true;
     for (Real dxs : {0.01, 0.005}) {
-        ColumnOnPlate c(GetParam(), dxs);
+        ColumnOnPlate c(scheme(), dxs, twoSided());
         c.stepper.initialise();
         CoupledStepReport r;
         for (int k = 0; k < 2; ++k)
@@ -102,14 +110,14 @@ TEST_P(SchemeContract, StillColumnLoadsPlateWithRhoGH) {
         within = within && std::abs(ratio - 1.0) <= 0.02 &&
                  std::abs(r.loadOnSolid[0]) < 0.01 * std::abs(expected);
     }
-    const auto known = kKnownStillColumnFailures.find(GetParam());
+    const auto known = kKnownStillColumnFailures.find(scheme());
     if (known == kKnownStillColumnFailures.end()) {
         EXPECT_TRUE(within) << measured.str();
     } else if (within) {
-        ADD_FAILURE() << GetParam() << " now meets the contract (" << measured.str()
+        ADD_FAILURE() << scheme() << " now meets the contract (" << measured.str()
                       << "): remove it from kKnownStillColumnFailures";
     } else {
-        GTEST_SKIP() << "documented failure of " << GetParam() << ": " << known->second << ";"
+        GTEST_SKIP() << "documented failure of " << scheme() << ": " << known->second << ";"
                      << measured.str();
     }
 }
@@ -120,9 +128,9 @@ TEST_P(SchemeContract, MomentumBalanceWhereClaimed) {
     BlobAgainstBlock blob;
     FluidSolver& fluid = blob.fluid;
     SolidSolver& solid = blob.solid;
-    auto scheme = makeScheme(GetParam());
-    const bool claims = scheme->info().conservesMomentum;
-    CoupledStepper stepper(fluid, solid, std::move(scheme));
+    auto made = makeScheme(scheme());
+    const bool claims = made->info().conservesMomentum;
+    CoupledStepper stepper(fluid, solid, std::move(made), 1.0, twoSided());
     stepper.initialise();
     Real maxImbalance = 0.0;
     for (int k = 0; k < 5; ++k) {
@@ -142,7 +150,10 @@ TEST_P(SchemeContract, MomentumBalanceWhereClaimed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSchemes, SchemeContract, ::testing::ValuesIn(registered()),
-                         [](const auto& param) { return param.param; });
+                         [](const auto& p) {
+                             return std::get<0>(p.param) +
+                                    (std::get<1>(p.param) ? "_two_sided" : "");
+                         });
 
 TEST(SchemeTable, UnknownNameListsTheValidOnes) {
     try {

@@ -99,3 +99,59 @@ TEST(FluidSolver, WatchdogNamesQuantityParticleAndTime) {
         EXPECT_NE(m.find("t = "), std::string::npos) << m;
     }
 }
+
+TEST(FluidSolver, TwoSidedBoundaryForceIsTheExactReaction) {
+    // Water on both faces of a two-dummy-thick plate, compressed more on the left, no gravity:
+    // the only external force on the fluid is the plate's, so over one step the fluid's
+    // momentum change is −Δt Σ_j F_j (the recorded reaction), pair by pair the same front/back
+    // choice, to round-off; and the plate is pushed to the right.
+    const Real dx = 0.01;
+    FluidParticles f;
+    for (int j = 0; j < 8; ++j)
+        for (int i = 0; i < 4; ++i)
+            for (int side : {-1, 1}) {
+                Vec x = Vec::Zero();
+                x[0] = side * (dx + (i + 0.5) * dx);
+                x[kUp] = (j + 0.5) * dx;
+                f.add(x, side < 0 ? 1010.0 : 1001.0, 1000.0 * std::pow(dx, kDim));
+            }
+    FluidSolver s(params(dx, 0.0), std::move(f));
+    BoundaryParticles plate;
+    plate.name = "plate";
+    for (int j = -2; j < 10; ++j)
+        for (int side : {-1, 1}) {
+            Vec x = Vec::Zero(), n = Vec::Zero();
+            x[0] = side * 0.5 * dx;
+            x[kUp] = (j + 0.5) * dx;
+            n[0] = side;
+            plate.add(x, std::pow(dx, kDim));
+            plate.sideNormal.push_back(n);
+        }
+    plate.backPressure.assign(plate.size(), 0.0);
+    plate.recordForce = true;
+    BoundaryParticles& b = s.addBoundary(std::move(plate));
+    s.initialise();
+    auto momentum = [&] {
+        Vec m = Vec::Zero();
+        for (std::size_t i = 0; i < s.particles().size(); ++i)
+            m += s.particles().mass[i] * s.particles().velocity[i];
+        return m;
+    };
+    const Vec m0 = momentum();
+    const Real dt = 0.5 * s.stableTimeStep();
+    s.step(dt);
+    Vec reaction = Vec::Zero();
+    for (const Vec& F : b.force)
+        reaction += F;
+    EXPECT_GT(reaction[0], 0.0);
+    EXPECT_LT((momentum() - m0 + dt * reaction).norm(), 1e-10 * dt * reaction.norm());
+    // Each face's dummies show their own water's pressure in front, the other's behind.
+    for (std::size_t j = 0; j < b.size(); ++j) {
+        // Beside the water only (below it and above it one side may see no fluid at all).
+        if (b.position[j][kUp] < 0.0 || b.position[j][kUp] > 0.08) continue;
+        if (b.position[j][0] < 0.0)
+            EXPECT_GT(b.pressure[j], b.backPressure[j]) << j;
+        else
+            EXPECT_LT(b.pressure[j], b.backPressure[j]) << j;
+    }
+}

@@ -68,3 +68,49 @@ TEST(AdamiExtrapolation, ZeroWithoutFluidNeighbours) {
     extrapolateAdamiPressure({xw, aw, xf, pf, rhof, wf, kernel, Vec::Zero()}, pw);
     EXPECT_EQ(pw[0], 0.0);
 }
+
+TEST(AdamiExtrapolation, TwoSidedDummiesReadEachSideFromItsOwnFluid) {
+    // A plate two dummies thick (x in [−dx, dx]) with still fluid at 1000 Pa on its left and
+    // 0 Pa on its right, no gravity; the kernel (2h = 3dx) reaches through the plate. With
+    // normals (−x on the left layer, +x on the right) each dummy's front pressure comes from
+    // the fluid its face looks at and its back pressure from the other side, exactly here
+    // because each side's pressure is uniform. Without normals every dummy mixes the two.
+    const Real dx = 0.01, pLeft = 1000.0;
+    std::vector<Vec> xf, xw, nw;
+    std::vector<Real> pf, rhof;
+    for (int j = 0; j < 10; ++j) {
+        for (int i = 0; i < 4; ++i)
+            for (int side : {-1, 1}) {
+                Vec p = Vec::Zero();
+                p[0] = side * (dx + (i + 0.5) * dx);
+                p[kUp] = (j + 0.5) * dx;
+                xf.push_back(p);
+                pf.push_back(side < 0 ? pLeft : 0.0);
+                rhof.push_back(1000.0);
+            }
+        for (int side : {-1, 1}) {
+            Vec p = Vec::Zero(), n = Vec::Zero();
+            p[0] = side * 0.5 * dx;
+            p[kUp] = (j + 0.5) * dx;
+            n[0] = side;
+            xw.push_back(p);
+            nw.push_back(n);
+        }
+    }
+    const WendlandC2 kernel(1.5 * dx);
+    CellGrid grid;
+    grid.build(xf, kernel.support());
+    NeighbourList wf;
+    wf.buildCross(xw, xf, grid, kernel.support());
+    std::vector<Vec> aw(xw.size(), Vec::Zero());
+    std::vector<Real> front(xw.size()), back(xw.size()), mixed(xw.size());
+    extrapolateAdamiPressure({xw, aw, xf, pf, rhof, wf, kernel, Vec::Zero(), nw}, front, back);
+    extrapolateAdamiPressure({xw, aw, xf, pf, rhof, wf, kernel, Vec::Zero()}, mixed);
+    for (std::size_t w = 0; w < xw.size(); ++w) {
+        const bool leftLayer = xw[w][0] < 0.0;
+        EXPECT_NEAR(front[w], leftLayer ? pLeft : 0.0, 1e-9) << w;
+        EXPECT_NEAR(back[w], leftLayer ? 0.0 : pLeft, 1e-9) << w;
+        EXPECT_GT(mixed[w], 0.05 * pLeft) << w;
+        EXPECT_LT(mixed[w], 0.95 * pLeft) << w;
+    }
+}
