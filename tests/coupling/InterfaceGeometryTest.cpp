@@ -77,3 +77,25 @@ TEST(InterfaceGeometry, NonConvexBodyIsRejected) {
     pts.insert(pts.end(), t.initialPosition.begin(), t.initialPosition.end());
     EXPECT_THROW(InterfaceGeometry(pts, dx), InputError);
 }
+
+TEST(InterfaceGeometry, OppositeSurfaceIsTheOtherFaceOfTheRow) {
+    if constexpr (kDim != 2) GTEST_SKIP() << "2-D only";
+    const Real dx = 0.01;
+    // A standing plate 4 wide and 12 high: away from the ends, a particle nearer the left face
+    // has its opposite on the right face in its own row, and the other way round.
+    const SolidParticles s = PlateBuilder::rectangle(v2(0, 0), v2(0.04, 0.12), dx, 1000.0);
+    InterfaceGeometry g(s.initialPosition, dx);
+    int checked = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const Vec x = s.initialPosition[i];
+        if (x[1] < 0.03 || x[1] > 0.09) continue;
+        const Vec own = s.initialPosition[static_cast<std::size_t>(g.loop()[g.surfaceOf()[i]])];
+        const Vec far = s.initialPosition[static_cast<std::size_t>(g.loop()[g.oppositeOf()[i]])];
+        EXPECT_NEAR(far[1], x[1], 1e-12) << i;
+        EXPECT_NEAR(far[0], x[0] < 0.02 ? 0.035 : 0.005, 1e-12) << i;
+        EXPECT_LT(g.normal()[g.surfaceOf()[i]].dot(g.normal()[g.oppositeOf()[i]]), 0.0);
+        EXPECT_NE(own[0], far[0]);
+        ++checked;
+    }
+    EXPECT_EQ(checked, 4 * 6); // rows y = 0.035 … 0.085
+}
