@@ -121,7 +121,8 @@ const std::vector<KeySpec>& caseSchema() {
          "coupled mode: true gives each ice dummy a front and a back pressure, each from the "
          "fluid on its own side, so fluid on one face of a solid thinner than the fluid kernel's "
          "reach (2h) does not see the other face's pressure (2-D convex lattice bodies; "
-         "docs/NUMERICS.md, Thin solids). false: one pressure per dummy, as in Z19"},
+         "docs/NUMERICS.md, Thin solids; default true). false: one pressure per dummy, as in "
+         "Z19"},
         {"coupling.scheme", false,
          "coupled mode: the fluid-solid interface scheme (default zhang2019); one of the names "
          "`floesph keys` lists under coupling.scheme"},

@@ -116,7 +116,7 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
     std::string schemeName;
     std::optional<Series> refDx, refDy;
     Real relaxation = 0.2;
-    bool twoSided = false;
+    bool twoSided = true;
     try {
         settings = readSettings(config);
         fluidSetup = buildFluidCase(config);

@@ -115,6 +115,8 @@ TEST(CoupledCli, SchemeConstantsOutOfRangeAreRejected) {
     const auto f = writeCase(tmp.path(), tinyGate(out));
     expectInputError(run("run " + f.string() + " --coupling.acceleration_relaxation=0"), out,
                      {"command line", "coupling.acceleration_relaxation"});
+    expectInputError(run("run " + f.string() + " --coupling.two_sided_dummies=maybe"), out,
+                     {"command line", "coupling.two_sided_dummies"});
     for (const auto& e : floe::schemeTable())
         for (const auto& c : e.constants) {
             std::ostringstream bad;
@@ -154,6 +156,7 @@ TEST(CoupledCli, TinyGateRunsAndWritesTheEnergyAccount) {
     std::stringstream json;
     json << std::ifstream(out / "run.json").rdbuf();
     EXPECT_NE(json.str().find("\"scheme\": \"zhang2019\""), std::string::npos) << json.str();
+    EXPECT_NE(json.str().find("\"two_sided_dummies\": true"), std::string::npos) << json.str();
     EXPECT_NE(json.str().find("\"status\": \"completed\""), std::string::npos);
     EXPECT_TRUE(fs::exists(out / "snap_000000.h5"));
 }
