@@ -35,9 +35,19 @@ void Antoci2007::fillDummyLayer(const InterfaceState& state, BoundaryParticles& 
     for (std::size_t i = 0; i < dummy.size(); ++i)
         dummy.pressure[i] = p[static_cast<std::size_t>(surfaceOf[i])];
     if (!sided) return;
+    // The far face's p_int where that face is within the fluid kernel's reach (across a thin
+    // plate); elsewhere (e.g. the rows along a plate's narrow end, whose "far face" is the
+    // other end) the fluid behind a particle is beside it, and its own p_int stands.
     const Field<Index>& opposite = state.geometry.oppositeOf();
-    for (std::size_t i = 0; i < dummy.size(); ++i)
-        dummy.backPressure[i] = p[static_cast<std::size_t>(opposite[i])];
+    const Field<Index>& loop = state.geometry.loop();
+    const Real reach2 = state.kernel.support() * state.kernel.support();
+    for (std::size_t i = 0; i < dummy.size(); ++i) {
+        const auto q = static_cast<std::size_t>(opposite[i]);
+        const bool across =
+            (state.solid.position[static_cast<std::size_t>(loop[q])] - state.solid.position[i])
+                .squaredNorm() <= reach2;
+        dummy.backPressure[i] = p[across ? q : static_cast<std::size_t>(surfaceOf[i])];
+    }
 }
 
 void Antoci2007::computeSolidLoad(const InterfaceState& state, const BoundaryParticles& dummy,

@@ -24,8 +24,9 @@
 /// - Two-sided dummies (coupling.two_sided_dummies, for solids thinner than 2h_f): a layer
 ///   particle shows the fluid in front of it the p_int of its own surface particle and the
 ///   fluid behind it the p_int of the surface particle on the far side
-///   (InterfaceGeometry::oppositeOf), and the interface sums read only the fluid in front of
-///   the interface point — the one-sided sum the factor 2 assumes. Off, the sums take every
+///   (InterfaceGeometry::oppositeOf) when that one lies within the fluid kernel's reach 2h_f
+///   (across a thin plate; else its own p_int), and the interface sums read only the fluid in front
+///   of the interface point — the one-sided sum the factor 2 assumes. Off, the sums take every
 ///   fluid particle within the support, which on a thin plate includes the far face's water.
 /// - p_int is not clamped at zero: a fluid under tension near the solid pulls on it, as it does
 ///   through the Adami dummies of the other schemes (Z19's included).
