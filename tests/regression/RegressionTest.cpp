@@ -191,3 +191,21 @@ TEST(Regression, ElasticGateOpensLikeTheExperimentAtFirst) {
     json << std::ifstream(out / "run.json").rdbuf();
     EXPECT_NE(json.str().find("\"momentum_imbalance_relative\": 0"), std::string::npos);
 }
+
+TEST(Regression, EverySchemeRunsTheThinGatesFirstFortyMilliseconds) {
+    // The gate (5 mm) is thinner than 2h_f = 7.5 mm at the default resolution. With one
+    // pressure per dummy he2017 failed at 7.7 ms (the dry face's dummies took the wet side's
+    // pressure and pushed the gate into the water); the case's two-sided dummies let every
+    // scheme through the opening (the full 0.4 s is the main job, docs/VALIDATION.md).
+    for (const char* scheme : {"zhang2019", "antoci2007", "amini2011", "paredes2013", "he2017"}) {
+        SCOPED_TRACE(scheme);
+        const fs::path out =
+            runCase("elastic_gate", std::string("--case.t_end=0.04 --coupling.scheme=") + scheme);
+        std::stringstream json;
+        json << std::ifstream(out / "run.json").rdbuf();
+        EXPECT_NE(json.str().find("\"status\": \"completed\""), std::string::npos);
+        const Series s = readCsv(out / "probes.csv");
+        ASSERT_FALSE(s.rows.empty());
+        EXPECT_GT(s.rows.back()[s.column("tip_dx")], 0.0) << "the gate opens downstream";
+    }
+}
