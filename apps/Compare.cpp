@@ -138,7 +138,10 @@ int compareSchemes(const fs::path& caseFile, const std::vector<std::string>& ove
     if (!rows.empty())
         md << "\n"
            << rows.front().fluidParticles << " fluid and " << rows.front().solidParticles
-           << " solid particles.\n";
+           << " solid particles; coupling.two_sided_dummies = "
+           << (rows.front().twoSidedDummies ? "true" : "false")
+           << ", coupling.acceleration_relaxation = " << rows.front().accelerationRelaxation
+           << ".\n";
     io::writeFileAtomically(outDir / "comparison.md", md.str());
     io::writeFileAtomically(outDir / "comparison.csv", csv.str());
     std::cout << md.str();

@@ -269,6 +269,8 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
         const double wall = wallSeconds();
         const auto& t = fluid.timers();
         sum.scheme = info.name;
+        sum.twoSidedDummies = twoSided;
+        sum.accelerationRelaxation = relaxation;
         sum.status = status;
         sum.tReached = clock.time();
         sum.wallSeconds = wall;

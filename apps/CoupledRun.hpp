@@ -34,6 +34,9 @@ struct CoupledSummary {
     /// Σ_steps |momentum created by the interface| / Σ_steps |Σ F_s| Δt.
     Real momentumImbalance = 0.0;
     long long fluidParticles = 0, solidParticles = 0, steps = 0;
+    /// The coupling settings every scheme of a comparison shares.
+    bool twoSidedDummies = false;
+    Real accelerationRelaxation = 1.0;
 };
 
 /// Run a coupled case already loaded from `caseFile`. Same exit codes as runCase. When

@@ -175,5 +175,6 @@ TEST(CoupledCli, CompareRejectsUnknownSchemesAndWritesItsTable) {
     std::stringstream md;
     md << std::ifstream(out / "comparison.md").rdbuf();
     EXPECT_NE(md.str().find("| zhang2019 | completed |"), std::string::npos) << md.str();
+    EXPECT_NE(md.str().find("coupling.two_sided_dummies = true"), std::string::npos) << md.str();
     EXPECT_TRUE(fs::exists(out / "comparison.csv"));
 }
