@@ -6,7 +6,8 @@
 
 tip: OUTDIR/gate_tip.png, the tip_dx and tip_dy probes against the case's reference.tip_dx /
 reference.tip_dy (first value subtracted, as NUMERICS §7; the published SPH curves of Antoci et
-al. 2007 and the SPH-FEM of Yang et al. 2012 are drawn too when they sit next to the experiment
+al. 2007 and the SPH-FEM of Yang et al. 2012 are drawn too, their first value subtracted only
+when it is sampled at t = 0 when they sit next to the experiment
 file as antoci2007_sph_tip_d?.txt and yang2012_sphfem_tip_d?.txt); and OUTDIR/energy.png, the
 energy account of the run (Z19 Fig. 6): each term's change since t = 0.
 
@@ -53,7 +54,10 @@ def extra_references(run, axis):
         path = os.path.join(folder, f"{stem}_tip_{axis}.txt")
         if os.path.isfile(path):
             d = np.loadtxt(path, ndmin=2)
-            out.append((lab, d[:, 0], d[:, 1] - d[0, 1]))
+            # The first value is a zero offset only when it is sampled at t = 0 (Yang's dx
+            # curve starts at 0.014 s with a real 1.3 mm); post/tip_error.py does the same.
+            zero = d[0, 1] if abs(d[0, 0]) < 5e-3 else 0.0
+            out.append((lab, d[:, 0], d[:, 1] - zero))
     return out
 
 
