@@ -35,6 +35,13 @@ FluidParameters params(Real dx, Real xsph = 0.1) {
     return fp;
 }
 
+Vec fluidMomentum(const FluidSolver& s) {
+    Vec m = Vec::Zero();
+    for (std::size_t i = 0; i < s.particles().size(); ++i)
+        m += s.particles().mass[i] * s.particles().velocity[i];
+    return m;
+}
+
 std::vector<Vec> runTo(Real tEnd, int steps) {
     const Real dx = 0.01;
     // XSPH is off: its correction lags one step by design (first order in that small term).
@@ -70,12 +77,7 @@ TEST(FluidSolver, FreePatchConservesMomentumAndMass) {
     const Real dx = 0.01;
     FluidSolver s(params(dx), patch(12, dx));
     s.initialise();
-    auto momentum = [&] {
-        Vec m = Vec::Zero();
-        for (std::size_t i = 0; i < s.particles().size(); ++i)
-            m += s.particles().mass[i] * s.particles().velocity[i];
-        return m;
-    };
+    auto momentum = [&] { return fluidMomentum(s); };
     const Vec m0 = momentum();
     for (int k = 0; k < 50; ++k)
         s.step(0.5 * s.stableTimeStep());
@@ -131,12 +133,7 @@ TEST(FluidSolver, TwoSidedBoundaryForceIsTheExactReaction) {
     plate.recordForce = true;
     BoundaryParticles& b = s.addBoundary(std::move(plate));
     s.initialise();
-    auto momentum = [&] {
-        Vec m = Vec::Zero();
-        for (std::size_t i = 0; i < s.particles().size(); ++i)
-            m += s.particles().mass[i] * s.particles().velocity[i];
-        return m;
-    };
+    auto momentum = [&] { return fluidMomentum(s); };
     const Vec m0 = momentum();
     const Real dt = 0.5 * s.stableTimeStep();
     s.step(dt);

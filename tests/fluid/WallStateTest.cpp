@@ -6,6 +6,18 @@
 
 using namespace floe;
 
+namespace {
+/// For each dummy, its fluid neighbours within the kernel's support.
+NeighbourList dummyToFluid(const std::vector<Vec>& xw, const std::vector<Vec>& xf,
+                           const WendlandC2& kernel) {
+    CellGrid grid;
+    grid.build(xf, kernel.support());
+    NeighbourList wf;
+    wf.buildCross(xw, xf, grid, kernel.support());
+    return wf;
+}
+} // namespace
+
 TEST(AdamiExtrapolation, ExactForHydrostaticField) {
     // Fluid above y = 0 in hydrostatic equilibrium p = ρ g (H − y) with the matching Tait
     // density; dummies in three layers below. Z19 (23) must give p_w = ρ g (H − y_w) to the
@@ -31,10 +43,7 @@ TEST(AdamiExtrapolation, ExactForHydrostaticField) {
             xw.push_back(p);
         }
     const WendlandC2 kernel(1.3 * dx);
-    CellGrid grid;
-    grid.build(xf, kernel.support());
-    NeighbourList wf;
-    wf.buildCross(xw, xf, grid, kernel.support());
+    const NeighbourList wf = dummyToFluid(xw, xf, kernel);
     Vec gravity = Vec::Zero();
     gravity[kUp] = -g;
     std::vector<Vec> aw(xw.size(), Vec::Zero());
@@ -98,10 +107,7 @@ TEST(AdamiExtrapolation, TwoSidedDummiesReadEachSideFromItsOwnFluid) {
         }
     }
     const WendlandC2 kernel(1.5 * dx);
-    CellGrid grid;
-    grid.build(xf, kernel.support());
-    NeighbourList wf;
-    wf.buildCross(xw, xf, grid, kernel.support());
+    const NeighbourList wf = dummyToFluid(xw, xf, kernel);
     std::vector<Vec> aw(xw.size(), Vec::Zero());
     std::vector<Real> front(xw.size()), back(xw.size()), mixed(xw.size());
     extrapolateAdamiPressure({xw, aw, xf, pf, rhof, wf, kernel, Vec::Zero(), nw}, front, back);
