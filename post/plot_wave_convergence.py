@@ -24,7 +24,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-from matplotlib.ticker import FormatStrFormatter
+from matplotlib.ticker import FixedLocator, FormatStrFormatter, NullLocator
 
 import floesph_post as fp
 
@@ -50,6 +50,17 @@ def read_errors(outdir, gauge):
     if missing:
         fp.fail(f"{path}: gauge '{gauge}' has no rows for {', '.join(missing)}")
     return found
+
+
+def label_dx(ax, groups):
+    # One tick per resolution run, so each point can be read off (the log axis' own ticks skip
+    # most of them), finest on the right.
+    spacings = sorted({r[0] for rows in groups.values() for r in rows})
+    ax.xaxis.set_major_locator(FixedLocator(spacings))
+    ax.xaxis.set_minor_locator(NullLocator())
+    ax.xaxis.set_major_formatter(FormatStrFormatter("%.4g"))
+    ax.tick_params(axis="x", labelsize=7, labelrotation=45)
+    ax.invert_xaxis()
 
 
 def main():
@@ -83,10 +94,9 @@ def main():
         ax.set_ylabel(f"|{name} error| [%]")
         ax.set_title(f"{args.gauge}: {name}")
         ax.grid(True, which="both", alpha=0.3)
-        for axis in (ax.xaxis, ax.yaxis):
-            axis.set_major_formatter(FormatStrFormatter("%g"))
-            axis.set_minor_formatter(FormatStrFormatter("%g"))
-        ax.invert_xaxis()
+        ax.yaxis.set_major_formatter(FormatStrFormatter("%g"))
+        ax.yaxis.set_minor_formatter(FormatStrFormatter("%g"))
+        label_dx(ax, groups)
     ax = panels[3]
     for (kappa, alpha), rows in sorted(groups.items()):
         line, = ax.semilogx([r[0] for r in rows], [100 * r[1]["phase [deg]"] for r in rows], "o-",
@@ -99,9 +109,7 @@ def main():
     ax.set_ylabel("|phase error| [% of a period]")
     ax.set_title(f"{args.gauge}: phase")
     ax.grid(True, which="both", alpha=0.3)
-    ax.xaxis.set_major_formatter(FormatStrFormatter("%g"))
-    ax.xaxis.set_minor_formatter(FormatStrFormatter("%g"))
-    ax.invert_xaxis()
+    label_dx(ax, groups)
     panels[0].legend(fontsize=8)
     ax.legend(fontsize=7)
     fig.suptitle("Wave tank convergence against second-order Stokes (steady window)")
