@@ -5,6 +5,7 @@
 #include "apps/CoupledRun.hpp"
 #include "apps/Plots.hpp"
 #include "apps/Probes.hpp"
+#include "apps/Resume.hpp"
 #include "apps/SolidRun.hpp"
 #include "apps/io/ProbeWriter.hpp"
 #include "apps/io/Progress.hpp"
@@ -137,6 +138,7 @@ int runCase(const fs::path& caseFile, const std::vector<std::string>& overrides,
     RunSettings settings;
     FluidSetup setup;
     Probes probes;
+    std::optional<ResumePoint> resume;
     bool solid = false, coupled = false;
     try {
         config = CaseConfig::load(caseFile, overrides);
@@ -145,6 +147,8 @@ int runCase(const fs::path& caseFile, const std::vector<std::string>& overrides,
             config.fail("case.mode", "unknown mode; allowed: fluid solid coupled");
         if (mode == "coupled") coupled = true;
         solid = mode == "solid";
+        if ((solid || coupled) && !options.resumeFrom.empty())
+            config.fail("case.mode", "--resume continues fluid runs only (case.mode = fluid)");
         if (!solid && !coupled) {
             rejectKeysOfOtherMode(config, false);
             settings = readSettings(config);
@@ -153,6 +157,9 @@ int runCase(const fs::path& caseFile, const std::vector<std::string>& overrides,
             if (setup.fluid.size() > 0)
                 water = StillWater{setup.water.lo[0], setup.water.hi[0], setup.water.hi[kUp]};
             probes = Probes::fromCase(config, setup.params.dx, water);
+            if (!options.resumeFrom.empty())
+                resume =
+                    loadResumeSnapshot(options.resumeFrom, setup, settings.tEnd, settings.outDir);
         }
     } catch (const InputError& e) {
         std::cerr << "floesph: error: " << e.what() << "\n";
@@ -189,8 +196,16 @@ int runCase(const fs::path& caseFile, const std::vector<std::string>& overrides,
     report.set("sound_speed", setup.params.soundSpeed);
     report.set("smoothing_length", setup.params.kappa * setup.params.dx);
     if (setup.wavemaker) writeWaveReport(report.object("wave"), setup);
+    const Real tStart = resume ? resume->time : 0.0;
+    const long long stepStart = resume ? resume->step : 0;
+    if (resume) {
+        io::JsonObject& r = report.object("resumed_from");
+        r.set("snapshot", fs::absolute(resume->file).string());
+        r.set("time", resume->time);
+        r.set("step", resume->step);
+    }
 
-    Clock clock(settings.tEnd, settings.snapshotInterval);
+    Clock clock(settings.tEnd, settings.snapshotInterval, tStart);
     Field<Real> idScratch;
     std::vector<Real> probeValues;
     io::Progress progress(settings.tEnd, options.progress ? stderr : nullptr);
@@ -225,9 +240,9 @@ int runCase(const fs::path& caseFile, const std::vector<std::string>& overrides,
     };
 
     try {
-        solver.initialise(0.0);
+        solver.initialise(tStart);
         sampleProbes();
-        snapshots.write(solver.time(), 0, fluidViews(solver, idScratch));
+        snapshots.write(solver.time(), stepStart, fluidViews(solver, idScratch));
         while (!clock.finished()) {
             const Real dt = clock.proposeStep(solver.stableTimeStep());
             solver.step(dt);
@@ -239,7 +254,8 @@ int runCase(const fs::path& caseFile, const std::vector<std::string>& overrides,
             solver.synchroniseTime(clock.time());
             if (solver.time() + 1e-12 >= nextProbe || output) sampleProbes();
             if (output)
-                snapshots.write(solver.time(), clock.steps(), fluidViews(solver, idScratch));
+                snapshots.write(solver.time(), stepStart + clock.steps(),
+                                fluidViews(solver, idScratch));
             progress.update(solver.time(), clock.steps(), dt);
         }
         progress.finish();

@@ -17,6 +17,9 @@ struct RunOptions {
     int threads = 0;   ///< 0: OpenMP's default (all cores)
     bool plots = true; ///< make the plots the case asks for
     bool progress = true;
+    /// A snapshot of an earlier run of the same case to continue from (fluid mode only;
+    /// apps/Resume.hpp). Empty: start at t = 0.
+    std::filesystem::path resumeFrom;
 };
 
 /// The run's settings that are not physics: read and checked before anything is written.

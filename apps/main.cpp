@@ -21,6 +21,9 @@ namespace {
 
 const char* kUsage = R"(usage:
   floesph run CASE.ini [--section.key=value ...] [--threads N] [--no-plots] [--no-progress]
+                    [--resume OUTDIR/snap_NNNNNN.h5]
+                        continue a fluid run from one of its snapshots (same case and
+                        overrides, another output.dir)
   floesph compare CASE.ini [--schemes a,b,...|all] [--section.key=value ...] [--threads N]
                         [--no-plots] [--no-progress]
                         run a coupled case once per interface scheme and tabulate them
@@ -68,6 +71,12 @@ int main(int argc, char** argv) {
             if (a == "--schemes" && k + 1 >= args.size())
                 return usageError("--schemes needs a list of scheme names or 'all'");
             schemes = a == "--schemes" ? args[++k] : a.substr(10);
+        } else if (!compare && (a == "--resume" || a.rfind("--resume=", 0) == 0)) {
+            const std::string v =
+                a == "--resume" ? (k + 1 < args.size() ? args[++k] : "") : a.substr(9);
+            if (v.empty())
+                return usageError("--resume needs a snapshot file (OUTDIR/snap_NNNNNN.h5)");
+            options.resumeFrom = v;
         } else if (a == "--no-plots") {
             options.plots = false;
         } else if (a == "--no-progress") {

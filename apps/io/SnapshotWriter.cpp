@@ -1,6 +1,7 @@
 #include "apps/io/SnapshotWriter.hpp"
 
 #include "apps/io/AtomicFile.hpp"
+#include "apps/io/Hdf5Handle.hpp"
 
 #include "core/Error.hpp"
 
@@ -19,32 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Owns one HDF5 identifier; closing in the destructor means an exception thrown half-way
-/// through a snapshot still releases the file so the temporary can be removed.
-class Handle {
-  public:
-    using Closer = herr_t (*)(hid_t);
-    Handle(hid_t id, Closer closer, const std::string& what) : id_(id), closer_(closer) {
-        if (id_ < 0) throw InputError("snapshot: HDF5 could not create " + what);
-    }
-    Handle(const Handle&) = delete;
-    Handle& operator=(const Handle&) = delete;
-    ~Handle() {
-        if (id_ >= 0) closer_(id_);
-    }
-    hid_t get() const { return id_; }
-    /// Close now and report failure (the destructor cannot): for files this is where buffered
-    /// data reach the disk.
-    void close(const std::string& what) {
-        const herr_t status = closer_(id_);
-        id_ = -1;
-        if (status < 0) throw InputError("snapshot: HDF5 could not close " + what);
-    }
-
-  private:
-    hid_t id_;
-    Closer closer_;
-};
+using Handle = Hdf5Handle;
 
 void check(herr_t status, const std::string& what) {
     if (status < 0) throw InputError("snapshot: HDF5 failed to " + what);
