@@ -21,6 +21,7 @@ using floe::Real;
 using floe::Vec;
 using floe::io::SnapshotReader;
 using floe::test::expectInputError;
+using floe::test::readText;
 using floe::test::runFloesph;
 using floe::test::writeCase;
 
@@ -53,13 +54,6 @@ State byId(const fs::path& file) {
         s.v[static_cast<std::size_t>(id[k])] = v[k];
     }
     return s;
-}
-
-std::string readText(const fs::path& f) {
-    std::ifstream in(f);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
 }
 
 } // namespace

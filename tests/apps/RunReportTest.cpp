@@ -172,13 +172,6 @@ class Reader {
     std::size_t i_ = 0;
 };
 
-std::string slurp(const std::filesystem::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 } // namespace
 
 TEST(RunReport, EscapingNestingOrderAndTypesParseBack) {
@@ -245,7 +238,7 @@ TEST(RunReport, WritesAtomicallyAndCompletely) {
     report.set("b", "two");
     report.write(file); // a rewrite replaces the file
     EXPECT_FALSE(std::filesystem::exists(dir.path() / "run.json.tmp"));
-    const Json j = Reader(slurp(file)).document();
+    const Json j = Reader(floe::test::readText(file)).document();
     EXPECT_EQ(j.at("b").text, "two");
     EXPECT_EQ(j.members.size(), 2u);
     EXPECT_ANY_THROW(report.write(dir.path() / "missing" / "run.json"));

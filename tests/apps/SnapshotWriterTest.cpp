@@ -16,13 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 double readDoubleAttribute(hid_t obj, const char* name) {
     double v = 0;
     const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
@@ -240,7 +233,9 @@ TEST(SnapshotWriter, XdmfIsWellFormedAndReferencesExistingDatasets) {
 
     std::vector<XmlElement> elements;
     std::string error;
-    ASSERT_TRUE(parseXml(slurp(dir.path() / SnapshotWriter::kXdmfName), elements, error)) << error;
+    ASSERT_TRUE(
+        parseXml(floe::test::readText(dir.path() / SnapshotWriter::kXdmfName), elements, error))
+        << error;
     ASSERT_FALSE(elements.empty());
     EXPECT_EQ(elements.front().name, "Xdmf");
 

@@ -1,9 +1,11 @@
 #pragma once
 /// \file TempDir.hpp
-/// A fresh temporary directory per test, removed afterwards.
+/// A fresh temporary directory per test, removed afterwards; and reading a file back whole.
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -28,5 +30,13 @@ class TempDir {
   private:
     std::filesystem::path path_;
 };
+
+/// The whole content of `file` ("" if it cannot be read).
+inline std::string readText(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
 
 } // namespace floe::test
