@@ -172,3 +172,16 @@ TEST(Resume, RefusesSnapshotsThatAreNotThisCases) {
     EXPECT_TRUE(fs::exists(full / "snap_000004.h5"));
     EXPECT_TRUE(fs::exists(full / "run.json"));
 }
+
+TEST(Resume, IsRefusedOutsideTheFluidMode) {
+    floe::test::TempDir tmp;
+    const fs::path out = tmp.path() / "out";
+    for (const char* mode : {"solid", "coupled"}) {
+        const auto f =
+            writeCase(tmp.path(), std::string("[case]\nmode = ") + mode +
+                                      "\nt_end = 1\n[output]\ndir = " + out.string() + "\n");
+        expectInputError(runFloesph("run " + f.string() + " --resume " +
+                                    (tmp.path() / "snap_000000.h5").string()),
+                         out, {"case.ini:2", "case.mode", "--resume continues fluid runs only"});
+    }
+}
