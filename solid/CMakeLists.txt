@@ -1,2 +1,3 @@
-add_library(floesph_solid SfdiGradient.cpp SolidSolver.cpp PlateBuilder.cpp)
+add_library(floesph_solid SfdiGradient.cpp SolidSolver.cpp PlateBuilder.cpp BodyMotion.cpp
+  ExternalLoad.cpp MooringLine.cpp PointLoad.cpp)
 target_link_libraries(floesph_solid PUBLIC floesph_core PRIVATE floesph_warnings)

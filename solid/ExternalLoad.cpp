@@ -1,0 +1,34 @@
+#include "solid/ExternalLoad.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace floe {
+
+void ExternalLoads::evaluate(Real t, const SolidParticles& s, Field<Vec>& force) {
+    force.resize(s.size());
+    std::fill(force.begin(), force.end(), Vec::Zero());
+    for (auto& l : loads_)
+        l->addForce(t, s, force);
+}
+
+Real ExternalLoads::power(const SolidParticles& s, std::span<const Vec> force) const {
+    Real p = 0.0;
+    for (std::size_t i = 0; i < force.size(); ++i)
+        if (!s.clamped[i]) p += force[i].dot(s.velocity[i]);
+    return p;
+}
+
+Field<Index> nearestMaterialPoint(const SolidParticles& s, const Vec& X, Real dx, Real reach) {
+    Real dmin = std::numeric_limits<Real>::max();
+    for (const Vec& x0 : s.initialPosition)
+        dmin = std::min(dmin, (x0 - X).norm());
+    Field<Index> out;
+    if (!(dmin <= reach)) return out;
+    for (std::size_t i = 0; i < s.size(); ++i)
+        if ((s.initialPosition[i] - X).norm() <= dmin + 1e-6 * dx)
+            out.push_back(static_cast<Index>(i));
+    return out;
+}
+
+} // namespace floe

@@ -1,0 +1,51 @@
+#pragma once
+/// \file ExternalLoad.hpp
+/// Forces applied to the solid from outside the water (ARCHITECTURE, "External loads"): a
+/// mooring line (MooringLine, Z19 (32)) and a prescribed point load (PointLoad). Each adds its
+/// force to a per-particle force field and remembers what it applied, so the run can report the
+/// reaction (the force on the anchor or on whatever holds the load) and the energy account can
+/// include its work.
+
+#include "core/Types.hpp"
+#include "solid/SolidParticles.hpp"
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace floe {
+
+class ExternalLoad {
+  public:
+    virtual ~ExternalLoad() = default;
+    /// Add this load's force at time t and the solid state `s` to `force` (one entry per solid
+    /// particle, N per metre of span in 2-D).
+    virtual void addForce(Real t, const SolidParticles& s, std::span<Vec> force) = 0;
+    /// The total force the last addForce applied to the solid.
+    virtual Vec applied() const = 0;
+    /// The force on the outside holder (anchor, loading device): −applied().
+    Vec reaction() const { return -applied(); }
+};
+
+/// Several loads, evaluated together into one force field.
+class ExternalLoads {
+  public:
+    void add(std::unique_ptr<ExternalLoad> load) { loads_.push_back(std::move(load)); }
+    bool empty() const { return loads_.empty(); }
+    std::size_t size() const { return loads_.size(); }
+    const ExternalLoad& operator[](std::size_t k) const { return *loads_[k]; }
+    /// `force` ← Σ loads at (t, s); resized to the particle count (no allocation once sized).
+    void evaluate(Real t, const SolidParticles& s, Field<Vec>& force);
+    /// The power Σ_i F_i · v_i of `force` at the velocities of `s` (clamped particles excluded).
+    Real power(const SolidParticles& s, std::span<const Vec> force) const;
+
+  private:
+    std::vector<std::unique_ptr<ExternalLoad>> loads_;
+};
+
+/// The particles nearest the material point X (initial positions), ties within 1e-6 dx
+/// included, or empty when none lies within `reach` of X. A point on a plate's mid-plane with
+/// an even number of layers gets the two rows that straddle it.
+Field<Index> nearestMaterialPoint(const SolidParticles& s, const Vec& X, Real dx, Real reach);
+
+} // namespace floe
