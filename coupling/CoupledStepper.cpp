@@ -10,7 +10,7 @@ namespace floe {
 
 CoupledStepper::CoupledStepper(FluidSolver& fluid, SolidSolver& solid,
                                std::unique_ptr<InterfaceScheme> scheme, Real accelerationRelaxation,
-                               bool twoSidedDummies)
+                               bool twoSidedDummies, std::span<const SolidBody> bodies)
     : fluid_(fluid), solid_(solid), scheme_(std::move(scheme)),
       relaxation_(accelerationRelaxation) {
     if (!scheme_) throw InputError("coupled stepper: no interface scheme");
@@ -39,7 +39,7 @@ CoupledStepper::CoupledStepper(FluidSolver& fluid, SolidSolver& solid,
         }
     };
     if (scheme_->info().needsSurface || twoSidedDummies)
-        geometry_ = InterfaceGeometry(s.initialPosition, solid_.spacing());
+        geometry_ = InterfaceGeometry(s.initialPosition, solid_.spacing(), bodies);
     if (twoSidedDummies) {
         dummy_.sideNormal.assign(n, Vec::Zero());
         dummy_.backPressure.assign(n, 0.0);
@@ -102,6 +102,7 @@ void CoupledStepper::initialise(Real t0) {
 
 CoupledStepReport CoupledStepper::step(Real dt) {
     CoupledStepReport r;
+    const Real t0 = fluid_.time();
     r.dt = dt;
     r.subSteps = subStepsFor(dt);
     const double w0 = omp_get_wtime();
@@ -132,8 +133,25 @@ CoupledStepReport CoupledStepper::step(Real dt) {
     x0_.assign(s.position.begin(), s.position.end());
     v0_.assign(s.velocity.begin(), s.velocity.end());
     const Real dts = dt / r.subSteps;
-    for (int k = 0; k < r.subSteps; ++k)
-        solid_.step(dts, load_);
+    if (!external_ || external_->empty()) {
+        for (int k = 0; k < r.subSteps; ++k)
+            solid_.step(dts, load_);
+    } else {
+        const std::size_t n = s.size();
+        totalForce_.resize(n);
+        for (int k = 0; k < r.subSteps; ++k) {
+            external_->evaluate(t0 + k * dts, s, externalForce_);
+            for (std::size_t i = 0; i < n; ++i) {
+                totalForce_[i] = load_[i] + externalForce_[i];
+                r.externalOnSolid += externalForce_[i];
+            }
+            subStart_.assign(s.position.begin(), s.position.end());
+            solid_.step(dts, totalForce_);
+            for (std::size_t i = 0; i < n; ++i)
+                if (!s.clamped[i]) r.workExternal += externalForce_[i].dot(s.position[i] - subStart_[i]);
+        }
+        r.externalOnSolid /= static_cast<Real>(r.subSteps);
+    }
     for (std::size_t i = 0; i < s.size(); ++i) {
         meanVelocity_[i] = (s.position[i] - x0_[i]) / dt;
         meanAcceleration_[i] = relaxation_ * ((s.velocity[i] - v0_[i]) / dt) +

@@ -29,6 +29,8 @@
 #include "coupling/InterfaceScheme.hpp"
 #include "coupling/SubCycle.hpp"
 #include "fluid/FluidSolver.hpp"
+#include "solid/ExternalLoad.hpp"
+#include "solid/SolidBody.hpp"
 #include "solid/SolidSolver.hpp"
 
 #include <memory>
@@ -47,6 +49,10 @@ struct CoupledStepReport {
     Real momentumImbalance = 0.0;
     /// Σ_s F_s · (x_s^{n+1} − x_s^n): work of the load on the solid this step [J/m].
     Real workOnSolid = 0.0;
+    /// The external loads (moorings, point loads), summed over the solid and averaged over the
+    /// sub-steps [N/m], and their work this step [J/m].
+    Vec externalOnSolid = Vec::Zero();
+    Real workExternal = 0.0;
 };
 
 class CoupledStepper {
@@ -59,8 +65,14 @@ class CoupledStepper {
     /// interface geometry, so 2-D convex lattice bodies only) so that fluid on one face of a
     /// solid thinner than 2h_f does not see the other face's pressure (docs/NUMERICS.md,
     /// "Thin solids"). Off: one pressure per dummy, as in Z19.
+    /// `bodies`: the solid's separate bodies (empty: one body), each with its own surface.
     CoupledStepper(FluidSolver& fluid, SolidSolver& solid, std::unique_ptr<InterfaceScheme> scheme,
-                   Real accelerationRelaxation = 1.0, bool twoSidedDummies = false);
+                   Real accelerationRelaxation = 1.0, bool twoSidedDummies = false,
+                   std::span<const SolidBody> bodies = {});
+
+    /// Loads from outside the water (moorings, point loads), evaluated at the start of every
+    /// solid sub-step and added to the interface load (borrowed; may be null).
+    void setExternalLoads(ExternalLoads* loads) { external_ = loads; }
 
     /// Fill the dummy layer and initialise the fluid at t0.
     void initialise(Real t0 = 0.0);
@@ -72,6 +84,7 @@ class CoupledStepper {
     CoupledStepReport step(Real dt);
 
     const BoundaryParticles& dummyLayer() const { return dummy_; }
+    const InterfaceGeometry& geometry() const { return geometry_; }
     const InterfaceScheme& scheme() const { return *scheme_; }
     const SubCycleClock& clock() const { return clock_; }
     /// The last load on every solid particle.
@@ -105,6 +118,10 @@ class CoupledStepper {
     Field<Vec> load_;
     Field<Vec> extra_;
     Field<Vec> x0_, v0_;
+    ExternalLoads* external_ = nullptr;
+    Field<Vec> externalForce_; ///< the external loads of one sub-step
+    Field<Vec> totalForce_;    ///< interface + external load of one sub-step
+    Field<Vec> subStart_;      ///< positions at the start of a sub-step (external work)
     double solidSeconds_ = 0.0;
     double interfaceSeconds_ = 0.0;
 };

@@ -99,3 +99,92 @@ TEST(InterfaceGeometry, OppositeSurfaceIsTheOtherFaceOfTheRow) {
     }
     EXPECT_EQ(checked, 4 * 6); // rows y = 0.035 … 0.085
 }
+
+namespace {
+/// x rotated by angle about c.
+Vec rotated(const Vec& x, const Vec& c, Real angle) {
+    const Vec r = x - c;
+    return c + v2(std::cos(angle) * r[0] - std::sin(angle) * r[1],
+                  std::sin(angle) * r[0] + std::cos(angle) * r[1]);
+}
+} // namespace
+
+// A floe pitched by 25° (steep waves give ±20° and more): every side normal of the top and
+// bottom faces turns with the body, so two-sided dummies keep the water on the right side.
+TEST(InterfaceGeometry, NormalsFollowARotatedPlate) {
+    if constexpr (kDim != 2) GTEST_SKIP() << "2-D only";
+    const Real dx = 0.01;
+    const SolidParticles s = PlateBuilder::rectangle(v2(0, 0), v2(0.3, 0.05), dx, 890.0);
+    InterfaceGeometry g(s.initialPosition, dx);
+    const Vec c = v2(0.15, 0.025);
+    for (Real angle : {0.44, -0.44, 2.0}) {
+        Field<Vec> x(s.size());
+        for (std::size_t i = 0; i < s.size(); ++i)
+            x[i] = rotated(s.initialPosition[i], c, angle) + v2(1.0, -0.2);
+        g.update(x);
+        const Vec up = v2(-std::sin(angle), std::cos(angle)); // the rotated top-face normal
+        for (std::size_t k = 0; k < g.loop().size(); ++k) {
+            const Vec& X = s.initialPosition[static_cast<std::size_t>(g.loop()[k])];
+            if (X[0] < 0.011 || X[0] > 0.289) continue; // end faces and corners
+            const Real side = X[1] > 0.025 ? 1.0 : -1.0;
+            EXPECT_NEAR(g.normal()[k].dot(side * up), 1.0, 1e-12) << "angle " << angle;
+        }
+    }
+}
+
+// A plate bent into a circular arc of radius R: the face normals are the arc's radial
+// directions at each particle, to the accuracy of the three-point tangent (O((dx/R)²)).
+TEST(InterfaceGeometry, NormalsFollowABentPlate) {
+    if constexpr (kDim != 2) GTEST_SKIP() << "2-D only";
+    const Real dx = 0.01, R = 0.5;
+    const SolidParticles s = PlateBuilder::rectangle(v2(-0.2, 0), v2(0.2, 0.04), dx, 890.0);
+    InterfaceGeometry g(s.initialPosition, dx);
+    // Bend: the line y = const maps onto the circle of radius R + y about (0, R) ... sagging.
+    const Vec centre = v2(0.0, R);
+    Field<Vec> x(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const Vec& X = s.initialPosition[i];
+        const Real r = R - X[1], phi = X[0] / R;
+        x[i] = centre + r * v2(std::sin(phi), -std::cos(phi));
+    }
+    g.update(x);
+    for (std::size_t k = 0; k < g.loop().size(); ++k) {
+        const auto i = static_cast<std::size_t>(g.loop()[k]);
+        const Vec& X = s.initialPosition[i];
+        if (X[0] < -0.189 || X[0] > 0.189) continue;
+        const Vec radial = (x[i] - centre).normalized(); // points away from the centre: down
+        const Real side = X[1] > 0.02 ? -1.0 : 1.0;     // top face: towards the centre
+        EXPECT_NEAR(g.normal()[k].dot(side * radial), 1.0, 1e-3);
+    }
+}
+
+// Two floes are two loops; answers for a particle never point into the other floe.
+TEST(InterfaceGeometry, SeparateBodiesHaveSeparateLoops) {
+    if constexpr (kDim != 2) GTEST_SKIP() << "2-D only";
+    const Real dx = 0.01;
+    SolidParticles s = PlateBuilder::rectangle(v2(0, 0), v2(0.1, 0.04), dx, 900.0);
+    const SolidParticles b = PlateBuilder::rectangle(v2(0.3, 0), v2(0.36, 0.03), dx, 900.0);
+    const std::size_t n0 = s.size();
+    s.resize(n0 + b.size());
+    for (std::size_t i = 0; i < b.size(); ++i)
+        s.initialPosition[n0 + i] = s.position[n0 + i] = b.initialPosition[i];
+    const SolidBody bodies[] = {{"a", 0, n0}, {"b", n0, s.size()}};
+    InterfaceGeometry g(s.initialPosition, dx, bodies);
+    ASSERT_EQ(g.bodyLoopStart().size(), 3u);
+    EXPECT_EQ(g.bodyLoopStart()[1], 24);                 // 10 × 4: 24 surface particles
+    EXPECT_EQ(g.loop().size(), 24u + 14u);               // 6 × 3: 14
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const bool inA = i < n0;
+        const auto k = static_cast<std::size_t>(g.surfaceOf()[i]);
+        const auto q = static_cast<std::size_t>(g.oppositeOf()[i]);
+        EXPECT_EQ(static_cast<std::size_t>(g.loop()[k]) < n0, inA);
+        EXPECT_EQ(static_cast<std::size_t>(g.loop()[q]) < n0, inA);
+    }
+    for (std::size_t k = 0; k < g.loop().size(); ++k) {
+        const Vec x = s.position[static_cast<std::size_t>(g.loop()[k])];
+        const Vec c = k < 24 ? v2(0.05, 0.02) : v2(0.33, 0.015);
+        EXPECT_GT(g.normal()[k].dot(x - c), 0.0);        // outward of its own body
+    }
+    // One body made of both (as without `bodies`) is not a simple loop.
+    EXPECT_THROW(InterfaceGeometry(s.initialPosition, dx), InputError);
+}
