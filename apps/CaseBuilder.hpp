@@ -21,6 +21,8 @@ struct Box {
     bool contains(const Vec& x, Real tol = 0.0) const {
         return ((x.array() >= lo.array() - tol).all() && (x.array() <= hi.array() + tol).all());
     }
+    /// No extent (the default box: a case without geometry.tank).
+    bool empty() const { return !(hi.array() > lo.array()).all(); }
 };
 
 /// What a fluid case needs to start: parameters, the fluid and its boundary sets.

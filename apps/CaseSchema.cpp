@@ -48,7 +48,17 @@ const std::vector<KeySpec>& caseSchema() {
          "kernel_corrected; kernel* need solid.momentum_form = z19"},
         {"solid.plate", true,
          "rectangle of solid x0 y0 x1 y1 [m], a whole number of solid.dx each way (repeatable, no "
-         "overlaps)"},
+         "overlaps); touching plates form one body, plates apart are separate floes (at least "
+         "2h_s apart); in coupled mode the water a plate covers is left out"},
+        {"mooring.line", true,
+         "XA YA XB YB STIFFNESS [REST_LENGTH]: a slack mooring line (Z19 (32), tension only) "
+         "from the solid's material point (XA, YA) to a fixed anchor (XB, YB) inside the tank; "
+         "stiffness in N/m per metre of span (>= 0), rest length in m (default: the initial "
+         "distance) (repeatable; solid and coupled modes)"},
+        {"load.point", true,
+         "X Y FX FY [RAMP_TIME]: a line load [N per metre of span] on the solid's material point "
+         "nearest (X, Y) (within one solid spacing), ramped on smoothly over RAMP_TIME s "
+         "(default 0) (repeatable; solid and coupled modes)"},
         {"solid.clamp", true,
          "region x0 y0 x1 y1 [m] whose solid particles are held fixed; must hold at least one "
          "(repeatable)"},
@@ -74,7 +84,11 @@ const std::vector<KeySpec>& caseSchema() {
          "fraction sum V_j W crosses 0.5) (repeatable). Solid mode: tip_dx X Y | tip_dy X Y "
          "(displacement of the material point (X, Y): mean of the particles whose initial position "
          "is nearest it, ties included) | von_mises_max | energy (kinetic + elastic + gravity, "
-         "J/m)"},
+         "J/m). Floe probes (solid and coupled modes): surge [X Y] | heave [X Y] (displacement of "
+         "the body's mass centroid, m) | pitch [X Y] (best-fit rigid rotation, rad, "
+         "counter-clockwise) | flexure X [Y] (vertical displacement of the mid-thickness point at "
+         "initial x = X minus the body's best-fit rigid motion, m) | mooring_tension I (N/m, line "
+         "I of mooring.line); the body is the one nearest the point, else the first plate's"},
         {"probes.interval", false, "time between probe samples [s] (default t_end/2000)"},
         {"wavemaker.period", false,
          "piston wave period T [s] (> 0); the section turns the piston on, replacing the tank's "

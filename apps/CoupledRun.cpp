@@ -1,6 +1,8 @@
 #include "apps/CoupledRun.hpp"
 
+#include "apps/BodyWatch.hpp"
 #include "apps/CaseBuilder.hpp"
+#include "apps/CaseLoads.hpp"
 #include "apps/Plots.hpp"
 #include "apps/Probes.hpp"
 #include "apps/SolidProbes.hpp"
@@ -54,8 +56,8 @@ std::unique_ptr<InterfaceScheme> readScheme(const CaseConfig& c, std::string& na
     return makeScheme(name, values);
 }
 
-/// A solid particle closer than half the two spacings to a wall or fluid particle overlaps it:
-/// the case's rectangles intersect.
+/// A solid particle closer than half the two spacings to a wall particle overlaps it: the
+/// case's rectangles intersect. A plate must lie inside the tank.
 void rejectOverlaps(const CaseConfig& c, const FluidSetup& f, const SolidSetup& s) {
     const Real gap = 0.5 * (f.params.dx + s.dx) * (1.0 - 1e-6);
     const Real gap2 = gap * gap;
@@ -79,11 +81,38 @@ void rejectOverlaps(const CaseConfig& c, const FluidSetup& f, const SolidSetup& 
                                           std::to_string(y[kUp]) +
                                           ") lies inside it); leave the solid's rectangles clear "
                                           "of geometry.tank walls and geometry.wall_block");
-    for (const Vec& y : f.fluid.position)
-        if (near(y))
-            c.fail("solid.plate", "the solid overlaps the water (a fluid particle at (" +
-                                      std::to_string(y[0]) + ", " + std::to_string(y[kUp]) +
-                                      ") lies inside it); leave it clear of geometry.fluid_block");
+    if (!f.tank.empty())
+        for (std::size_t k = 0; k < s.plates.size(); ++k) {
+            const floe::Box& b = s.plates[k];
+            if (!f.tank.contains(b.lo, 1e-9) || !f.tank.contains(b.hi, 1e-9)) {
+                const auto& lines = c.all("solid.plate");
+                CaseConfig::fail(lines[k], "solid.plate",
+                                 "the plate is not inside the tank interior (geometry.tank)");
+            }
+        }
+}
+
+/// Leave out the water the solid's plates cover: every fluid particle closer to a plate's
+/// rectangle than half a fluid spacing (so the nearest water lies half a fluid spacing off the
+/// rectangle, as next to a wall). A floe need not be cut out of the fluid blocks by hand.
+std::size_t carveFluid(FluidSetup& f, const SolidSetup& s) {
+    const Real reach = 0.5 * f.params.dx * (1.0 - 1e-6);
+    FluidParticles& p = f.fluid;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        bool covered = false;
+        for (const floe::Box& b : s.plates) {
+            const Vec d = (b.lo - p.position[i]).cwiseMax(p.position[i] - b.hi);
+            if (d.maxCoeff() < reach) covered = true;
+        }
+        if (covered) continue;
+        if (kept != i)
+            p.visitFields([&](const char*, auto& field) { field[kept] = field[i]; });
+        ++kept;
+    }
+    const std::size_t removed = p.size() - kept;
+    p.resize(kept);
+    return removed;
 }
 
 struct EnergyAccount {
@@ -117,6 +146,8 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
     std::optional<Series> refDx, refDy;
     Real relaxation = 0.2;
     bool twoSided = true;
+    CaseLoads loads;
+    std::size_t carved = 0;
     try {
         settings = readSettings(config);
         fluidSetup = buildFluidCase(config);
@@ -127,6 +158,7 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
             config.fail("initial.profile", "gray_cantilever is a solid-mode start; not used in "
                                            "case.mode = coupled");
         rejectOverlaps(config, fluidSetup, solidSetup);
+        carved = carveFluid(fluidSetup, solidSetup);
         scheme = readScheme(config, schemeName);
         relaxation = config.real("coupling.acceleration_relaxation", relaxation, 1e-3, 1.0,
                                  "a relaxation factor in (0, 1] (1: Z19 as written)");
@@ -135,7 +167,8 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
         // that a body it cannot describe is a bad input, not a failure after output began.
         if (twoSided || scheme->info().needsSurface) {
             try {
-                (void)InterfaceGeometry(solidSetup.particles.initialPosition, solidSetup.dx);
+                (void)InterfaceGeometry(solidSetup.particles.initialPosition, solidSetup.dx,
+                                        solidSetup.bodies);
             } catch (const InputError& e) {
                 config.fail(twoSided ? "coupling.two_sided_dummies" : "coupling.scheme",
                             std::string(e.what()) +
@@ -147,7 +180,11 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
             water = StillWater{fluidSetup.water.lo[0], fluidSetup.water.hi[0],
                                fluidSetup.water.hi[kUp]};
         probes = Probes::fromCase(config, fluidSetup.params.dx, water, true);
-        solidProbes = SolidProbes::fromCase(config, solidSetup.particles, solidSetup.dx, true);
+        loads = readCaseLoads(config, solidSetup.particles, solidSetup.dx,
+                              fluidSetup.tank.empty() ? std::nullopt
+                                                      : std::optional<Box>(fluidSetup.tank));
+        solidProbes = SolidProbes::fromCase(config, solidSetup.particles, solidSetup.dx, true,
+                                            solidSetup.bodies, loads.moorings.size());
         for (const char* key : {"reference.tip_dx", "reference.tip_dy"}) {
             if (!config.has(key)) continue;
             const fs::path file = config.directory() / config.requiredText(key);
@@ -180,8 +217,15 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
     SolidSolver solid(std::move(solidSetup.particles), solidSetup.material, solidSetup.dx,
                       solidSetup.params);
     const SchemeInfo info = scheme->info();
-    CoupledStepper stepper(fluid, solid, std::move(scheme), relaxation, twoSided);
+    CoupledStepper stepper(fluid, solid, std::move(scheme), relaxation, twoSided,
+                           solidSetup.bodies);
+    stepper.setExternalLoads(&loads.loads);
     const std::size_t nFluid = fluid.particles().size(), nSolid = solid.particles().size();
+    // A body may float anywhere in the tank and its wall layers, but not past them.
+    const BodyWatch watch(solid.particles(), solidSetup.bodies,
+                          fluidSetup.tank.empty() ? std::nullopt
+                                                  : std::optional<Box>(fluidSetup.tank),
+                          fluidSetup.params.dx);
 
     // The tip series (first tip_dx / tip_dy probe) are kept for the error measure.
     int tipDxColumn = -1, tipDyColumn = -1;
@@ -198,8 +242,12 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
     for (const auto& n : solidProbes.names())
         names.push_back(n);
     for (const char* n : {"load_x", "load_y", "substeps", "E_fluid_kin", "E_fluid_pot",
-                          "E_fluid_int", "E_solid_kin", "E_solid_el", "E_solid_pot", "W_interface"})
+                          "E_fluid_int", "E_solid_kin", "E_solid_el", "E_solid_pot", "W_interface",
+                          "W_external"})
         names.emplace_back(n);
+    for (std::size_t k = 0; k < loads.moorings.size(); ++k)
+        for (const char* axis : {"_fx", "_fy"})
+            names.push_back("anchor_" + std::to_string(k + 1) + axis);
 
     io::SnapshotWriter snapshots(settings.outDir);
     io::ProbeWriter probeFile(settings.outDir / "probes.csv", names);
@@ -223,6 +271,10 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
     report.set("solid_sound_speed", solid.soundSpeed());
     report.set("solid_smoothing_length", solid.smoothingLength());
     report.set("solid_time_step", solid.stableTimeStep());
+    report.set("bodies", static_cast<long long>(solidSetup.bodies.size()));
+    report.set("fluid_particles_left_out_under_solids", static_cast<long long>(carved));
+    report.set("external_loads", static_cast<long long>(loads.loads.size()));
+    if (fluidSetup.wavemaker) writeWaveReport(report.object("wave"), fluidSetup);
 
     Clock clock(settings.tEnd, settings.snapshotInterval);
     Field<Real> idScratch;
@@ -231,18 +283,21 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
     io::Progress progress(settings.tEnd, options.progress ? stderr : nullptr);
     Real nextProbe = 0.0;
     CoupledStepReport last;
-    Real work = 0.0, imbalance = 0.0, impulse = 0.0;
+    Real work = 0.0, workExternal = 0.0, imbalance = 0.0, impulse = 0.0;
     long long subStepsTotal = 0;
     int subStepsMax = 0;
     auto sampleProbes = [&] {
         probes.sample(fluid, probeValues);
-        solidProbes.sample(solid, solidValues);
+        solidProbes.sample(solid, solidValues, loads.moorings);
         probeValues.insert(probeValues.end(), solidValues.begin(), solidValues.end());
         const EnergyAccount e = fluidEnergy(fluid);
         for (Real v : {last.loadOnSolid[0], last.loadOnSolid[kUp], Real(last.subSteps), e.fluidKin,
                        e.fluidPot, e.fluidInt, solid.kineticEnergy(), solid.elasticEnergy(),
-                       solid.gravityPotentialEnergy(), work})
+                       solid.gravityPotentialEnergy(), work, workExternal})
             probeValues.push_back(v);
+        for (const MooringLine* m : loads.moorings)
+            for (int d = 0; d < kDim; ++d)
+                probeValues.push_back(m->reaction()[d]);
         probeFile.write(clock.time(), probeValues);
         if (tipDxColumn >= 0) {
             tipDx.t.push_back(clock.time());
@@ -337,12 +392,14 @@ int runCoupledCase(const fs::path& caseFile, const CaseConfig& config, const Run
                 fluid.scaleVelocities([&](const Vec& x) { return sponge.stepFactor(x[0], dt); });
             }
             work += last.workOnSolid;
+            workExternal += last.workExternal;
             imbalance += last.momentumImbalance;
             impulse += last.loadOnSolid.norm() * dt;
             subStepsTotal += last.subSteps;
             subStepsMax = std::max(subStepsMax, last.subSteps);
             const bool output = clock.advance(dt);
             fluid.synchroniseTime(clock.time());
+            watch.check(clock.time(), solid.particles());
             if (clock.time() + 1e-12 >= nextProbe || output) sampleProbes();
             if (output) writeSnapshot();
             progress.update(clock.time(), clock.steps(), dt);

@@ -33,7 +33,8 @@ std::vector<ProbeLine> probeLines(const CaseConfig& c, const std::string& usage)
 }
 
 bool isSolidProbeType(const std::string& type) {
-    return type == "tip_dx" || type == "tip_dy" || type == "von_mises_max";
+    return type == "tip_dx" || type == "tip_dy" || type == "von_mises_max" || type == "surge" ||
+           type == "heave" || type == "pitch" || type == "flexure" || type == "mooring_tension";
 }
 
 } // namespace floe::app

@@ -30,7 +30,6 @@ namespace fs = std::filesystem;
 
 namespace floe::app {
 
-namespace {} // namespace
 
 RunSettings readSettings(const CaseConfig& c) {
     RunSettings s;
@@ -68,10 +67,6 @@ std::vector<io::ParticleSetView> fluidViews(const FluidSolver& solver, Field<Rea
     return sets;
 }
 
-namespace {
-
-/// The wave the piston makes, from linear and second-order Stokes theory (WaveTheory), for the
-/// post-processing (post/plot_wave_tank.py) to compare the gauges with.
 void writeWaveReport(io::JsonObject& w, const FluidSetup& setup) {
     const PistonWavemaker& piston = *setup.wavemaker;
     const PistonWavemakerParams& p = piston.params();
@@ -102,8 +97,6 @@ void writeWaveReport(io::JsonObject& w, const FluidSetup& setup) {
         w.set("sponge_length", setup.sponge->params().length);
     }
 }
-
-} // namespace
 
 bool prepareOutputFolder(const CaseConfig& c, const fs::path& dir) {
     std::error_code ec;

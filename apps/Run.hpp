@@ -3,6 +3,7 @@
 /// `floesph run`: read a case, build it, step it to the end, write the output folder.
 
 #include "apps/CaseConfig.hpp"
+#include "apps/io/RunReport.hpp"
 #include "apps/io/SnapshotWriter.hpp"
 #include "core/Error.hpp"
 #include "fluid/FluidSolver.hpp"
@@ -37,6 +38,11 @@ RunSettings readSettings(const CaseConfig& c);
 
 /// The fluid and every boundary set of `solver` for a snapshot (`idScratch` holds the ids).
 std::vector<io::ParticleSetView> fluidViews(const FluidSolver& solver, Field<Real>& idScratch);
+
+/// The wave the piston makes, from linear and second-order Stokes theory (WaveTheory), for the
+/// post-processing (post/plot_wave_tank.py, the floe scripts) to compare with: run.json "wave".
+struct FluidSetup;
+void writeWaveReport(io::JsonObject& w, const FluidSetup& setup);
 
 /// Create the output folder and clear an earlier run's files from it; false (with the error
 /// printed, naming output.dir's line) if it cannot be created.

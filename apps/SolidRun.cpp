@@ -1,5 +1,7 @@
 #include "apps/SolidRun.hpp"
 
+#include "apps/BodyWatch.hpp"
+#include "apps/CaseLoads.hpp"
 #include "apps/Plots.hpp"
 #include "apps/SolidProbes.hpp"
 #include "apps/io/ProbeWriter.hpp"
@@ -101,6 +103,12 @@ bool overlaps(const floe::Box& a, const floe::Box& b) {
     return (a.lo.array() < b.hi.array()).all() && (b.lo.array() < a.hi.array()).all();
 }
 
+/// Distance between two boxes (0 when they touch or overlap).
+Real boxGap(const floe::Box& a, const floe::Box& b) {
+    const Vec gap = (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(Vec::Zero());
+    return gap.norm();
+}
+
 } // namespace
 
 io::ParticleSetView solidView(const SolidParticles& p, SolidViewBuffers& b) {
@@ -161,8 +169,8 @@ void rejectKeysOfOtherMode(const CaseConfig& c, bool solid) {
     static const std::vector<std::string> fluidOnly = {"fluid.",   "geometry.",  "wavemaker.",
                                                        "sponge.",  "dam_break.", "reference.front",
                                                        "coupling."};
-    static const std::vector<std::string> solidOnly = {"solid.", "initial.", "reference.tip",
-                                                       "coupling."};
+    static const std::vector<std::string> solidOnly = {"solid.",    "initial.", "reference.tip",
+                                                       "coupling.", "mooring.", "load."};
     for (const auto& [key, value] : c.flattened())
         for (const std::string& prefix : solid ? fluidOnly : solidOnly)
             if (key.rfind(prefix, 0) == 0)
@@ -179,28 +187,62 @@ SolidSetup buildSolidCase(const CaseConfig& c) {
 
     const auto& plates = c.all("solid.plate");
     if (plates.empty()) c.fail("solid.plate", "a solid case needs at least one plate x0 y0 x1 y1");
-    std::vector<floe::Box> boxes;
-    SolidParticles& all = s.particles;
+    std::vector<floe::Box>& boxes = s.plates;
     for (const CaseValue& v : plates) {
         const floe::Box b = readBox(c, v, "solid.plate");
         for (const floe::Box& other : boxes)
             if (overlaps(b, other)) CaseConfig::fail(v, "solid.plate", "overlaps an earlier plate");
         boxes.push_back(b);
-        SolidParticles one;
-        try {
-            one = PlateBuilder::rectangle(b.lo, b.hi, s.dx, s.material.referenceDensity());
-        } catch (const InputError& e) {
-            CaseConfig::fail(v, "solid.plate", e.what());
+    }
+    // Touching plates are one body (union by the first plate of each group).
+    const Real reach = 2.0 * s.params.kappa * s.dx;
+    std::vector<std::size_t> group(boxes.size());
+    for (std::size_t k = 0; k < boxes.size(); ++k) {
+        group[k] = k;
+        for (std::size_t j = 0; j < k; ++j) {
+            const Real gap = boxGap(boxes[j], boxes[k]);
+            if (gap < 0.5 * s.dx) {
+                const std::size_t from = group[k], to = group[j];
+                for (std::size_t& g : group)
+                    if (g == from) g = to;
+            } else if (gap < reach) {
+                CaseConfig::fail(plates[k], "solid.plate",
+                                 "lies " + std::to_string(gap) + " m from the plate " +
+                                     std::to_string(j + 1) +
+                                     ", closer than the solid kernel's reach 2h_s = " +
+                                     std::to_string(reach) +
+                                     " m: the two would be bonded as one solid; let them touch "
+                                     "(one body) or leave at least 2h_s between them");
+            }
         }
-        // Only the fields the builder sets are copied; the rest start at zero.
-        const std::size_t n0 = all.size();
-        all.resize(n0 + one.size());
-        for (std::size_t i = 0; i < one.size(); ++i) {
-            all.position[n0 + i] = one.position[i];
-            all.initialPosition[n0 + i] = one.initialPosition[i];
-            all.mass[n0 + i] = one.mass[i];
-            all.density[n0 + i] = one.density[i];
+    }
+    SolidParticles& all = s.particles;
+    for (std::size_t root = 0; root < boxes.size(); ++root) {
+        if (group[root] != root) continue;
+        SolidBody body;
+        body.name = "body_" + std::to_string(s.bodies.size() + 1);
+        body.begin = all.size();
+        for (std::size_t k = root; k < boxes.size(); ++k) {
+            if (group[k] != root) continue;
+            SolidParticles one;
+            try {
+                one = PlateBuilder::rectangle(boxes[k].lo, boxes[k].hi, s.dx,
+                                              s.material.referenceDensity());
+            } catch (const InputError& e) {
+                CaseConfig::fail(plates[k], "solid.plate", e.what());
+            }
+            // Only the fields the builder sets are copied; the rest start at zero.
+            const std::size_t n0 = all.size();
+            all.resize(n0 + one.size());
+            for (std::size_t i = 0; i < one.size(); ++i) {
+                all.position[n0 + i] = one.position[i];
+                all.initialPosition[n0 + i] = one.initialPosition[i];
+                all.mass[n0 + i] = one.mass[i];
+                all.density[n0 + i] = one.density[i];
+            }
         }
+        body.end = all.size();
+        s.bodies.push_back(body);
     }
     for (const CaseValue& v : c.all("solid.clamp")) {
         const floe::Box b = readBox(c, v, "solid.clamp");
@@ -242,6 +284,7 @@ int runSolidCase(const fs::path& caseFile, const CaseConfig& config, const RunOp
     std::vector<std::string> plots;
     SolidSetup setup;
     SolidProbes probes;
+    CaseLoads loads;
     try {
         tEnd = config.requiredReal("case.t_end", 1e-12, 1e9, "a positive time in seconds");
         outDir = config.requiredText("output.dir");
@@ -251,7 +294,9 @@ int runSolidCase(const fs::path& caseFile, const CaseConfig& config, const RunOp
                                     "a non-negative time in seconds");
         rejectKeysOfOtherMode(config, true);
         setup = buildSolidCase(config);
-        probes = SolidProbes::fromCase(config, setup.particles, setup.dx);
+        loads = readCaseLoads(config, setup.particles, setup.dx, std::nullopt);
+        probes = SolidProbes::fromCase(config, setup.particles, setup.dx, false, setup.bodies,
+                                       loads.moorings.size());
         plots = checkedPlots(config);
     } catch (const InputError& e) {
         std::cerr << "floesph: error: " << e.what() << "\n";
@@ -266,6 +311,8 @@ int runSolidCase(const fs::path& caseFile, const CaseConfig& config, const RunOp
     const Real omega = gray ? plateOmega(setup) : 0.0;
     SolidSolver solver(std::move(setup.particles), setup.material, setup.dx, setup.params);
     const std::size_t nSolid = solver.particles().size();
+    const BodyWatch watch(solver.particles(), setup.bodies, std::nullopt, 0.0);
+    Field<Vec> externalForce;
 
     io::SnapshotWriter snapshots(outDir);
     io::ProbeWriter probeFile(outDir / "probes.csv", probes.names());
@@ -302,7 +349,7 @@ int runSolidCase(const fs::path& caseFile, const CaseConfig& config, const RunOp
     io::Progress progress(tEnd, options.progress ? stderr : nullptr);
     Real nextProbe = 0.0;
     auto sampleProbes = [&] {
-        probes.sample(solver, probeValues);
+        probes.sample(solver, probeValues, loads.moorings);
         probeFile.write(clock.time(), probeValues);
         nextProbe = clock.time() + probeInterval;
     };
@@ -338,8 +385,14 @@ int runSolidCase(const fs::path& caseFile, const CaseConfig& config, const RunOp
             // The solver keeps its own time (a plain sum of steps); the clock's compensated
             // time is the one written, so output lands exactly on the requested times.
             const Real dt = clock.proposeStep(solver.stableTimeStep());
-            solver.step(dt);
+            if (loads.loads.empty()) {
+                solver.step(dt);
+            } else {
+                loads.loads.evaluate(clock.time(), solver.particles(), externalForce);
+                solver.step(dt, externalForce);
+            }
             const bool output = clock.advance(dt);
+            watch.check(clock.time(), solver.particles());
             if (clock.time() + 1e-12 >= nextProbe || output) sampleProbes();
             if (output) writeSnapshot();
             progress.update(clock.time(), clock.steps(), dt);

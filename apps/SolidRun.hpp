@@ -7,6 +7,8 @@
 #include "apps/Run.hpp"
 #include "apps/io/SnapshotWriter.hpp"
 #include "solid/ElasticMaterial.hpp"
+#include "solid/PlateBuilder.hpp"
+#include "solid/SolidBody.hpp"
 #include "solid/SolidParameters.hpp"
 #include "solid/SolidParticles.hpp"
 
@@ -30,6 +32,11 @@ struct SolidSetup {
     SolidParticles particles;
     Real dx = 0.0;
     std::size_t clamped = 0;
+    /// The solid.plate rectangles, in case order.
+    std::vector<floe::Box> plates;
+    /// Plates that touch form one body; bodies are particle ranges in the order of their first
+    /// plate (solid/SolidBody.hpp).
+    SolidBodies bodies;
     std::optional<GrayCantilever> gray;
 };
 
@@ -47,7 +54,10 @@ io::ParticleSetView solidView(const SolidParticles& p, SolidViewBuffers& b);
 void rejectKeysOfOtherMode(const CaseConfig& c, bool solid);
 
 /// Read the [solid] and [initial] keys and build the particles (with initial velocities).
-/// Throws InputError naming the file, line and key.
+/// Plates whose rectangles touch (share part of an edge) are one body; plates apart are
+/// separate bodies, and must be at least the solid kernel's reach 2h_s apart (closer, the
+/// total-Lagrangian reference neighbours would bond them). Throws InputError naming the file,
+/// line and key.
 SolidSetup buildSolidCase(const CaseConfig& c);
 
 /// Run a solid case already loaded from `caseFile`. Same exit codes as runCase.

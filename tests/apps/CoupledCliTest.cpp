@@ -84,18 +84,6 @@ TEST(CoupledCli, SolidOverlappingAWallIsRejected) {
     expectInputError(run("run " + f.string()), out, {"case.ini:17", "solid.plate", "overlaps"});
 }
 
-TEST(CoupledCli, SolidOverlappingTheWaterIsRejected) {
-    floe::test::TempDir tmp;
-    const fs::path out = tmp.path() / "out";
-    std::string text = tinyGate(out);
-    replace(text, "fluid_block = 0 0 0.04 0.06", "fluid_block = 0 0 0.045 0.03");
-    const auto f = writeCase(tmp.path(), text);
-    const Result r = run("run " + f.string());
-    EXPECT_EQ(r.code, 2) << r.output;
-    EXPECT_NE(r.output.find("overlaps the water"), std::string::npos) << r.output;
-    EXPECT_FALSE(fs::exists(out));
-}
-
 TEST(CoupledCli, MissingOrMalformedReferenceIsRejected) {
     floe::test::TempDir tmp;
     const fs::path out = tmp.path() / "out";
@@ -139,7 +127,7 @@ TEST(CoupledCli, TinyGateRunsAndWritesTheEnergyAccount) {
     std::string header, line, last;
     std::getline(probes, header);
     EXPECT_EQ(header, "t,speed,tip_dx,tip_dy,load_x,load_y,substeps,E_fluid_kin,E_fluid_pot,"
-                      "E_fluid_int,E_solid_kin,E_solid_el,E_solid_pot,W_interface");
+                      "E_fluid_int,E_solid_kin,E_solid_el,E_solid_pot,W_interface,W_external");
     while (std::getline(probes, line))
         if (!line.empty()) last = line;
     // The water pushes the gate downstream: positive load and tip displacement, work done.
@@ -147,12 +135,13 @@ TEST(CoupledCli, TinyGateRunsAndWritesTheEnergyAccount) {
     std::istringstream cols(last);
     for (std::string c; std::getline(cols, c, ',');)
         v.push_back(std::stod(c));
-    ASSERT_EQ(v.size(), 14u);
+    ASSERT_EQ(v.size(), 15u);
     EXPECT_NEAR(v[0], 0.002, 1e-12);
     EXPECT_GT(v[2], 0.0) << last;
     EXPECT_GT(v[4], 0.0) << last;
     EXPECT_GE(v[6], 1.0) << last;
     EXPECT_GT(v[13], 0.0) << last;
+    EXPECT_EQ(v[14], 0.0) << last; // no external loads
     std::stringstream json;
     json << std::ifstream(out / "run.json").rdbuf();
     EXPECT_NE(json.str().find("\"scheme\": \"zhang2019\""), std::string::npos) << json.str();
