@@ -1,0 +1,150 @@
+"""Small-floe limits of linear (Airy) wave theory and the Stokes drift.
+
+A floe much shorter than the wavelength and much lighter/thinner than the water column follows
+the water surface: it heaves with the wave (heave RAO = 1), surges with the horizontal particle
+excursion at the surface, and drifts with the mass-transport (Stokes) velocity. These are the
+reference values of Zhang, Zheng & Ma (2019), Computers & Fluids 189, 46-59 (Z19) §5.2 for the
+kinematics of the free floe (its Figs. 13-15).
+
+Formulas (y measured up from the still surface, depth d, amplitude a, omega = 2 pi / T):
+
+* Linear dispersion relation, finite depth: omega^2 = g k tanh(k d)
+  (e.g. Dean & Dalrymple 1991, eq. 4.35); celerity c = omega / k.
+* Particle excursions at the surface (linear theory): vertical a, horizontal a coth(k d)
+  (the orbit ellipse has semi-axes a cosh k(y+d)/sinh kd and a sinh k(y+d)/sinh kd). Hence the
+  small-floe surge RAO (horizontal over vertical amplitude) coth(k d) and heave RAO 1.
+* Stokes drift, Z19 eq. (31) (its printed form is garbled; the standard second-order Lagrangian
+  mean velocity, e.g. Dean & Dalrymple 1991 eq. 7.92, Longuet-Higgins 1953):
+      u_s(y) = a^2 omega k cosh(2 k (y + d)) / (2 sinh^2(k d)),
+  normalised by c: u_s / c = (k a)^2 cosh(2k(y+d)) / (2 sinh^2 kd).
+  Limits at y = 0: deep water u_s -> a^2 omega k = (ka)^2 c; shallow water
+  u_s -> (a/d)^2 c / 2 (with c -> sqrt(g d)).
+
+Units: SI throughout. No dependence on the rest of FloeSPH; numpy only.
+"""
+
+import math
+
+import numpy as np
+
+GRAVITY = 9.81
+
+
+def wavenumber(omega=None, depth=None, gravity=GRAVITY, period=None):
+    """Positive real root k of omega^2 = g k tanh(k d) (finite depth d > 0, or d = inf).
+
+    Give omega or period. Newton's method on F(k) = k tanh(kd) - omega^2/g from the explicit
+    approximation of Fenton & McKee (1990), k0 = (omega^2/g) / tanh((omega sqrt(d/g))^(3/2))^(2/3),
+    which is within ~1 % of the root at every depth, so a few Newton steps reach round-off."""
+    if omega is None:
+        if period is None:
+            raise ValueError("wavenumber: give omega or period")
+        omega = 2.0 * math.pi / period
+    if omega <= 0.0:
+        raise ValueError("wavenumber: omega must be > 0")
+    alpha = omega * omega / gravity
+    if depth is None or math.isinf(depth):
+        return alpha
+    if depth <= 0.0:
+        raise ValueError("wavenumber: depth must be > 0")
+    k = alpha / math.tanh((omega * math.sqrt(depth / gravity)) ** 1.5) ** (2.0 / 3.0)
+    for _ in range(50):
+        th = math.tanh(k * depth)
+        f = k * th - alpha
+        df = th + k * depth * (1.0 - th * th)
+        step = f / df
+        k -= step
+        if abs(step) <= 1e-15 * k:
+            break
+    return k
+
+
+def omega_from_wavenumber(k, depth, gravity=GRAVITY):
+    """omega = sqrt(g k tanh(k d)): the inverse of wavenumber()."""
+    return math.sqrt(gravity * k * math.tanh(k * depth))
+
+
+class LinearWave:
+    """A regular linear wave of amplitude a, angular frequency omega in depth d.
+
+    Build from the period or the wavelength: LinearWave(depth, period=T) or
+    LinearWave(depth, wavelength=lam)."""
+
+    def __init__(self, depth, period=None, wavelength=None, amplitude=1.0, gravity=GRAVITY):
+        if (period is None) == (wavelength is None):
+            raise ValueError("LinearWave: give exactly one of period, wavelength")
+        self.depth = float(depth)
+        self.gravity = float(gravity)
+        self.amplitude = float(amplitude)
+        if period is not None:
+            self.omega = 2.0 * math.pi / period
+            self.k = wavenumber(self.omega, depth, gravity)
+        else:
+            self.k = 2.0 * math.pi / wavelength
+            self.omega = omega_from_wavenumber(self.k, depth, gravity)
+
+    @property
+    def period(self):
+        return 2.0 * math.pi / self.omega
+
+    @property
+    def wavelength(self):
+        return 2.0 * math.pi / self.k
+
+    @property
+    def celerity(self):
+        return self.omega / self.k
+
+    @property
+    def kd(self):
+        return self.k * self.depth
+
+    @property
+    def ka(self):
+        return self.k * self.amplitude
+
+    def heave_rao(self):
+        """Heave amplitude / wave amplitude of a floe that follows the surface: 1."""
+        return 1.0
+
+    def surge_rao(self):
+        return surge_rao(self.k, self.depth)
+
+    def stokes_drift(self, y=0.0):
+        return stokes_drift(self.amplitude, self.omega, self.k, self.depth, y)
+
+    def stokes_drift_over_c(self, y=0.0):
+        return self.stokes_drift(y) / self.celerity
+
+
+def surge_rao(k, depth):
+    """coth(k d): horizontal over vertical particle excursion at the still surface."""
+    return 1.0 / math.tanh(k * depth)
+
+
+def stokes_drift(a, omega, k, depth, y=0.0):
+    """Z19 (31): u_s(y) = a^2 omega k cosh(2k(y+d)) / (2 sinh^2 kd), y up from the still surface
+    (y = 0 at the surface, y = -d at the bed). Accepts an array y.
+
+    Written as a ratio of exponentials so that it neither overflows nor loses accuracy in deep
+    water: cosh(2k(y+d))/(2 sinh^2 kd) = e^{2ky} (1 + e^{-4k(y+d)}) / (1 - e^{-2kd})^2."""
+    y = np.asarray(y, dtype=float)
+    if math.isinf(depth):
+        ratio = np.exp(2.0 * k * y)
+    else:
+        ratio = (np.exp(2.0 * k * y) * (1.0 + np.exp(-4.0 * k * (y + depth)))
+                 / (-math.expm1(-2.0 * k * depth)) ** 2)
+    out = a * a * omega * k * ratio
+    return float(out) if out.ndim == 0 else out
+
+
+def stokes_drift_over_c(ka, kd, y_over_d=0.0):
+    """Surface (or depth y = y_over_d * d) Stokes drift normalised by the celerity, as a function
+    of the steepness ka and the relative depth kd alone: (ka)^2 cosh(2kd(1 + y/d))/(2 sinh^2 kd).
+    This is the curve of Z19 Fig. 15 (drift velocity / c against ka)."""
+    ka = np.asarray(ka, dtype=float)
+    y = y_over_d * kd  # k y
+    ratio = (math.exp(2.0 * y) * (1.0 + math.exp(-4.0 * (y + kd)))
+             / (-math.expm1(-2.0 * kd)) ** 2)
+    out = ka * ka * ratio
+    return float(out) if out.ndim == 0 else out
