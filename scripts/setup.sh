@@ -7,7 +7,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 
 packages=(g++ cmake make libeigen3-dev libboost-program-options-dev libhdf5-dev
-          libgtest-dev libbenchmark-dev python3 python3-numpy python3-matplotlib python3-h5py)
+          libgtest-dev libbenchmark-dev python3 python3-numpy python3-scipy python3-matplotlib
+          python3-h5py)
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -47,3 +47,12 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regression/CMakeLists.txt)
   add_subdirectory(regression)
 endif()
+
+# The Python post-processing and theory references (post/tests, unittest, Debian's python3 with
+# numpy, scipy, matplotlib, h5py; about 10 s). Run from the source root so that post/ is the
+# top-level folder; no bytecode is written into the source tree.
+add_test(NAME post_python_tests
+         COMMAND /usr/bin/python3 -m unittest discover -s post/tests -t post
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(post_python_tests PROPERTIES LABELS unit TIMEOUT 120
+                     ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
