@@ -79,5 +79,15 @@ class StokesDriftTest(unittest.TestCase):
                                    [lf.stokes_drift_over_c(0.1, w.kd), lf.stokes_drift_over_c(0.2, w.kd)])
 
 
+class CliTest(unittest.TestCase):
+    def test_cli(self):
+        import contextlib
+        import io
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            self.assertEqual(lf.main(["--depth", "0.5", "--period", "1.2", "--height", "0.04"]), 0)
+        self.assertIn("k = 3.06747", out.getvalue())
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -148,3 +148,35 @@ def stokes_drift_over_c(ka, kd, y_over_d=0.0):
              / (-math.expm1(-2.0 * kd)) ** 2)
     out = ka * ka * ratio
     return float(out) if out.ndim == 0 else out
+
+
+def main(argv=None):
+    import argparse
+
+    parser = argparse.ArgumentParser(
+        description="Small-floe linear-wave references: k, c, heave RAO 1, surge RAO coth(kd), "
+                    "surface Stokes drift (Z19 (31)).")
+    parser.add_argument("--depth", type=float, required=True, help="still-water depth d [m]")
+    group = parser.add_mutually_exclusive_group(required=True)
+    group.add_argument("--period", type=float, help="wave period [s]")
+    group.add_argument("--wavelength", type=float, help="wavelength [m]")
+    parser.add_argument("--amplitude", type=float, default=None, help="wave amplitude a [m]")
+    parser.add_argument("--height", type=float, default=None, help="wave height H = 2a [m]")
+    parser.add_argument("--g", type=float, default=GRAVITY, help="gravity [m/s^2]")
+    args = parser.parse_args(argv)
+    a = args.amplitude if args.amplitude is not None else (
+        0.5 * args.height if args.height is not None else 1.0)
+    w = LinearWave(args.depth, period=args.period, wavelength=args.wavelength, amplitude=a,
+                   gravity=args.g)
+    print(f"T = {w.period:.6g} s, omega = {w.omega:.6g} rad/s, k = {w.k:.6g} 1/m, "
+          f"wavelength = {w.wavelength:.6g} m, c = {w.celerity:.6g} m/s, kd = {w.kd:.5g}")
+    print(f"heave RAO = 1, surge RAO = coth(kd) = {w.surge_rao():.6g}")
+    print(f"a = {a:.6g} m, ka = {w.ka:.5g}: surface Stokes drift u_s(0) = {w.stokes_drift():.6g} "
+          f"m/s, u_s(0)/c = {w.stokes_drift_over_c():.6g}")
+    return 0
+
+
+if __name__ == "__main__":
+    import sys
+
+    sys.exit(main())
