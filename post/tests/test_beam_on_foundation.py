@@ -90,7 +90,7 @@ class BeamTest(unittest.TestCase):
             self.assertLess(abs(b.centre_deflection() / bf.hetenyi_centre_deflection(2.0, D_ICE, K_W, L) - 1), 1e-12)
 
     def test_load_at_an_end_is_a_semi_infinite_beam(self):
-        # semi-infinite beam, end load (Hetenyi §13): w(0) = 2 P lambda / k
+        # semi-infinite beam with a load at its end: w(0) = 2 P lambda / k
         lam = bf.characteristic_lambda(D_ICE, K_W)
         b = bf.FreeBeamOnFoundation(30.0 / lam, D_ICE, K_W, 1.0, 0.0)
         self.assertLess(abs(b.w(0.0) / (2 * lam / K_W) - 1), 1e-10)

@@ -1,10 +1,11 @@
 """Finite free-free beam on an elastic (Winkler) foundation under a line load.
 
 Reference: M. Hetenyi (1946), "Beams on Elastic Foundation", University of Michigan Press:
-ch. II (the differential equation, his eq. (5): EI d4y/dx4 = -k y, with the general solution
-(7a) y = e^{lx}(C1 cos lx + C2 sin lx) + e^{-lx}(C3 cos lx + C4 sin lx), l = (k / 4EI)^(1/4)),
-§10 (the infinite beam under a concentrated load, w = P l / (2k) e^{-l|x|}(cos lx + sin l|x|))
-and ch. IV (finite beams with free ends). For a floating ice strip (a plane-strain plate per
+the differential equation EI d4y/dx4 = -k y and its general solution
+y = e^{lx}(C1 cos lx + C2 sin lx) + e^{-lx}(C3 cos lx + C4 sin lx), l = (k / 4EI)^(1/4);
+the infinite beam under a concentrated load, w = P l / (2k) e^{-l|x|}(cos lx + sin l|x|);
+and the finite beam with free ends (equation numbers are not quoted here: the formulas are
+restated and each one is checked in the tests). For a floating ice strip (a plane-strain plate per
 metre of span) the foundation is the water's buoyancy, k = rho_w g, and EI becomes the plate
 rigidity D = E t^3 / (12 (1 - nu^2)).
 
@@ -57,7 +58,7 @@ def characteristic_lambda(D, k):
 
 
 def infinite_beam(x, P, D, k, a=0.0):
-    """Deflection of an infinite beam under P at x = a (Hetenyi §10), positive down:
+    """Deflection of an infinite beam under P at x = a (Hetenyi), positive down:
     w = P lambda / (2k) e^{-lambda r}(cos lambda r + sin lambda r), r = |x - a|."""
     lam = characteristic_lambda(D, k)
     r = lam * np.abs(np.asarray(x, dtype=float) - a)

@@ -9,12 +9,12 @@ kinematics of the free floe (its Figs. 13-15).
 Formulas (y measured up from the still surface, depth d, amplitude a, omega = 2 pi / T):
 
 * Linear dispersion relation, finite depth: omega^2 = g k tanh(k d)
-  (e.g. Dean & Dalrymple 1991, eq. 4.35); celerity c = omega / k.
+  (e.g. Dean & Dalrymple 1991, ch. 4); celerity c = omega / k.
 * Particle excursions at the surface (linear theory): vertical a, horizontal a coth(k d)
   (the orbit ellipse has semi-axes a cosh k(y+d)/sinh kd and a sinh k(y+d)/sinh kd). Hence the
   small-floe surge RAO (horizontal over vertical amplitude) coth(k d) and heave RAO 1.
 * Stokes drift, Z19 eq. (31) (its printed form is garbled; the standard second-order Lagrangian
-  mean velocity, e.g. Dean & Dalrymple 1991 eq. 7.92, Longuet-Higgins 1953):
+  mean velocity, e.g. Dean & Dalrymple 1991 ch. 7, Longuet-Higgins 1953):
       u_s(y) = a^2 omega k cosh(2 k (y + d)) / (2 sinh^2(k d)),
   normalised by c: u_s / c = (k a)^2 cosh(2k(y+d)) / (2 sinh^2 kd).
   Limits at y = 0: deep water u_s -> a^2 omega k = (ka)^2 c; shallow water
