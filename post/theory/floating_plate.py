@@ -5,7 +5,7 @@ References
     Res. 99(C1), 891-900: the thin-plate floe model, its free-edge conditions.
   A. L. Kohout & M. H. Meylan (2008), "An elastic plate model for wave attenuation and ice floe
     breaking in the marginal ice zone", J. Geophys. Res. 113, C09016: the eigenfunction matching
-    method in finite depth followed here (their §2-3: open-water and plate-covered eigenfunction
+    method in finite depth followed here (open-water and plate-covered eigenfunction
     expansions, matching of potential and horizontal velocity at the edges by projection onto
     the open-water vertical modes, free-edge conditions closing the system).
   Fox & Squire (1994), Phil. Trans. R. Soc. A 347: the plate dispersion relation and its roots.
