@@ -1,7 +1,8 @@
 #include "apps/Compare.hpp"
 
 #include "apps/CaseConfig.hpp"
-#include "apps/CoupledRun.hpp"
+#include "apps/Run.hpp"
+#include "apps/Simulation.hpp"
 #include "apps/Plots.hpp"
 #include "apps/io/AtomicFile.hpp"
 #include "core/Error.hpp"
@@ -81,7 +82,7 @@ int compareSchemes(const fs::path& caseFile, const std::vector<std::string>& ove
         return 2;
     }
 
-    std::vector<CoupledSummary> rows;
+    std::vector<RunSummary> rows;
     bool anyFailed = false;
     // --output.dir names the comparison's folder; each run goes to a subfolder of it.
     std::vector<std::string> common;
@@ -101,8 +102,8 @@ int compareSchemes(const fs::path& caseFile, const std::vector<std::string>& ove
         std::cerr << "floesph compare: scheme " << name << "\n";
         RunOptions o = options;
         o.plots = false;
-        CoupledSummary s;
-        const int rc = runCoupledCase(caseFile, config, o, &s);
+        RunSummary s;
+        const int rc = runLoadedCase(caseFile, config, o, &s);
         if (rc == 2) return 2; // bad input: the first scheme's check failed, nothing is kept
         if (rc == 1) anyFailed = true;
         rows.push_back(s);

@@ -2,11 +2,10 @@
 
 #include "apps/CaseBuilder.hpp"
 #include "apps/CaseConfig.hpp"
-#include "apps/CoupledRun.hpp"
 #include "apps/Plots.hpp"
 #include "apps/Probes.hpp"
 #include "apps/Resume.hpp"
-#include "apps/SolidRun.hpp"
+#include "apps/Simulation.hpp"
 #include "apps/io/ProbeWriter.hpp"
 #include "apps/io/Progress.hpp"
 #include "apps/io/RunReport.hpp"
@@ -18,6 +17,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <regex>
@@ -126,144 +126,95 @@ void clearOldOutput(const fs::path& dir) {
 
 int runCase(const fs::path& caseFile, const std::vector<std::string>& overrides,
             const RunOptions& options) {
-    // 1. Everything that can be wrong with the input is found before anything is written.
     CaseConfig config;
-    RunSettings settings;
-    FluidSetup setup;
-    Probes probes;
-    std::optional<ResumePoint> resume;
-    bool solid = false, coupled = false;
     try {
         config = CaseConfig::load(caseFile, overrides);
-        const std::string mode = config.text("case.mode", "fluid");
-        if (mode != "fluid" && mode != "solid" && mode != "coupled")
-            config.fail("case.mode", "unknown mode; allowed: fluid solid coupled");
-        if (mode == "coupled") coupled = true;
-        solid = mode == "solid";
-        if ((solid || coupled) && !options.resumeFrom.empty())
-            config.fail("case.mode", "--resume continues fluid runs only (case.mode = fluid)");
-        if (!solid && !coupled) {
-            rejectKeysOfOtherMode(config, false);
-            settings = readSettings(config);
-            setup = buildFluidCase(config);
-            std::optional<StillWater> water;
-            if (setup.fluid.size() > 0)
-                water = StillWater{setup.water.lo[0], setup.water.hi[0], setup.water.hi[kUp]};
-            probes = Probes::fromCase(config, setup.params.dx, water);
-            if (!options.resumeFrom.empty())
-                resume =
-                    loadResumeSnapshot(options.resumeFrom, setup, settings.tEnd, settings.outDir);
-        }
     } catch (const InputError& e) {
         std::cerr << "floesph: error: " << e.what() << "\n";
         return 2;
     }
-    // The solid-only mode has its own setup and loop (apps/SolidRun.cpp).
-    if (solid) return runSolidCase(caseFile, config, options);
-    if (coupled) return runCoupledCase(caseFile, config, options);
-    for (const auto& w : setup.warnings)
+    return runLoadedCase(caseFile, config, options);
+}
+
+int runLoadedCase(const fs::path& caseFile, const CaseConfig& config, const RunOptions& options,
+                  RunSummary* summary) {
+    // 1. Everything that can be wrong with the input is found before anything is written.
+    std::unique_ptr<Simulation> sim;
+    try {
+        sim = Simulation::build(config, options.resumeFrom);
+    } catch (const InputError& e) {
+        std::cerr << "floesph: error: " << e.what() << "\n";
+        return 2;
+    }
+    const RunSettings& settings = sim->settings();
+    for (const auto& w : sim->warnings())
         std::cerr << "floesph: warning: " << w << "\n";
     if (options.threads > 0) omp_set_num_threads(options.threads);
     const int threads = omp_get_max_threads();
-
     if (!prepareOutputFolder(config, settings.outDir)) return 2;
 
-    FluidSolver solver(setup.params, std::move(setup.fluid));
-    std::size_t boundaryParticles = 0;
-    for (auto& b : setup.boundaries) {
-        boundaryParticles += b.size();
-        solver.addBoundary(std::move(b));
-    }
-    const std::size_t nFluid = solver.particles().size();
-
+    // 2. One loop for whatever the case holds (apps/Simulation.hpp).
     io::SnapshotWriter snapshots(settings.outDir);
-    io::ProbeWriter probeFile(settings.outDir / "probes.csv", probes.names());
+    io::ProbeWriter probeFile(settings.outDir / "probes.csv", sim->probeNames());
     io::RunReport report;
     report.set("version", std::string(FLOESPH_VERSION));
     report.set("case_file", fs::absolute(caseFile).string());
     report.set("case", config.flattened());
-    report.set("fluid_particles", static_cast<long long>(nFluid));
-    report.set("solid_particles", 0LL);
-    report.set("boundary_particles", static_cast<long long>(boundaryParticles));
-    report.set("threads", static_cast<long long>(threads));
-    report.set("sound_speed", setup.params.soundSpeed);
-    report.set("smoothing_length", setup.params.kappa * setup.params.dx);
-    if (setup.wavemaker) writeWaveReport(report.object("wave"), setup);
-    const Real tStart = resume ? resume->time : 0.0;
-    const long long stepStart = resume ? resume->step : 0;
-    if (resume) {
-        io::JsonObject& r = report.object("resumed_from");
-        r.set("snapshot", fs::absolute(resume->file).string());
-        r.set("time", resume->time);
-        r.set("step", resume->step);
-    }
+    sim->describe(report, threads);
 
-    Clock clock(settings.tEnd, settings.snapshotInterval, tStart);
-    Field<Real> idScratch;
+    Clock clock(settings.tEnd, settings.snapshotInterval, sim->startTime());
     std::vector<Real> probeValues;
     io::Progress progress(settings.tEnd, options.progress ? stderr : nullptr);
     Real nextProbe = 0.0;
     auto sampleProbes = [&] {
-        probes.sample(solver, probeValues);
-        probeFile.write(solver.time(), probeValues);
-        nextProbe = solver.time() + settings.probeInterval;
+        sim->sampleProbes(clock.time(), probeValues);
+        probeFile.write(clock.time(), probeValues);
+        nextProbe = clock.time() + settings.probeInterval;
     };
-
+    auto writeSnapshot = [&] {
+        snapshots.write(clock.time(), sim->startStep() + clock.steps(), sim->snapshotSets());
+    };
     const auto wall0 = std::chrono::steady_clock::now();
     auto wallSeconds = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     };
-    auto finishReport = [&](const std::string& status) {
-        const double wall = wallSeconds();
-        const auto& t = solver.timers();
+    RunSummary sum;
+    auto finish = [&](const std::string& status) {
+        sum.status = status;
         report.set("status", status);
-        report.set("t_reached", solver.time());
-        report.set("steps", clock.steps());
+        sim->summarise(report, sum, clock.time(), clock.steps(), wallSeconds());
         report.set("snapshots", static_cast<long long>(snapshots.count()));
-        report.set("wall_seconds", wall);
-        report.set("particle_steps_per_second",
-                   wall > 0
-                       ? static_cast<double>(nFluid) * static_cast<double>(clock.steps()) / wall
-                       : 0.0);
-        report.set("seconds_neighbour_search", t.neighbours);
-        report.set("seconds_boundary_pressure", t.boundary);
-        report.set("seconds_force_loops", t.forces);
-        report.set("seconds_integration", t.integrate);
         report.write(settings.outDir / "run.json");
+        if (summary) *summary = sum;
     };
 
     try {
-        solver.initialise(tStart);
+        sim->initialise();
         sampleProbes();
-        snapshots.write(solver.time(), stepStart, fluidViews(solver, idScratch));
+        writeSnapshot();
         while (!clock.finished()) {
-            const Real dt = clock.proposeStep(solver.stableTimeStep());
-            solver.step(dt);
-            if (setup.sponge) {
-                const SpongeLayer& sponge = *setup.sponge;
-                solver.scaleVelocities([&](const Vec& x) { return sponge.stepFactor(x[0], dt); });
-            }
+            const Real dt = clock.proposeStep(sim->stableTimeStep());
+            sim->step(clock.time(), dt);
             const bool output = clock.advance(dt);
-            solver.synchroniseTime(clock.time());
-            if (solver.time() + 1e-12 >= nextProbe || output) sampleProbes();
-            if (output)
-                snapshots.write(solver.time(), stepStart + clock.steps(),
-                                fluidViews(solver, idScratch));
-            progress.update(solver.time(), clock.steps(), dt);
+            sim->afterStep(clock.time());
+            if (clock.time() + 1e-12 >= nextProbe || output) sampleProbes();
+            if (output) writeSnapshot();
+            progress.update(clock.time(), clock.steps(), dt);
         }
         progress.finish();
     } catch (const NumericalError& e) {
         progress.finish();
         probeFile.flush();
-        finishReport(std::string("failed: ") + e.what());
+        finish(std::string("failed: ") + e.what());
         reportNumericalFailure(e, snapshots.count(), settings.outDir);
         return 1;
     }
     probeFile.flush();
-    finishReport("completed");
-    std::cerr << "floesph: " << clock.steps() << " steps, " << nFluid << " fluid particles, "
-              << wallSeconds() << " s on " << threads << " thread(s); output in "
-              << settings.outDir.string() << "\n";
+    finish("completed");
+    std::cerr << sim->doneLine(clock.steps(), wallSeconds(), threads) << "\n";
+    if (std::isfinite(sum.erDx) || std::isfinite(sum.erDy))
+        std::cerr << "floesph: Er_d against the reference over 0-0.4 s: horizontal "
+                  << 100.0 * sum.erDx << " %, vertical " << 100.0 * sum.erDy << " %\n";
     if (options.plots && !settings.plots.empty())
         if (!makePlots(settings.plots, settings.outDir)) return 3;
     return 0;

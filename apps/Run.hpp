@@ -61,4 +61,10 @@ void clearOldOutput(const std::filesystem::path& dir);
 int runCase(const std::filesystem::path& caseFile, const std::vector<std::string>& overrides,
             const RunOptions& options);
 
+struct RunSummary;
+/// Run a case already loaded from `caseFile` (any mode: apps/Simulation.hpp); same exit codes
+/// as runCase. When `summary` is given it is filled (also after a numerical failure).
+int runLoadedCase(const std::filesystem::path& caseFile, const CaseConfig& config,
+                  const RunOptions& options, RunSummary* summary = nullptr);
+
 } // namespace floe::app

@@ -40,7 +40,8 @@ if(APPS_TESTS)
   floesph_unit_tests(test_apps SOURCES ${APPS_TESTS} LIBS ${APPS_LIB} HDF5::HDF5)
   if(TARGET floesph)
     # the CLI tests run the real executable
-    target_compile_definitions(test_apps PRIVATE FLOESPH_EXE="$<TARGET_FILE:floesph>")
+    target_compile_definitions(test_apps PRIVATE FLOESPH_EXE="$<TARGET_FILE:floesph>"
+                                                FLOESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_dependencies(test_apps floesph)
   endif()
 endif()

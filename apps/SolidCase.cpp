@@ -1,30 +1,9 @@
-#include "apps/SolidRun.hpp"
+#include "apps/SolidCase.hpp"
 
-#include "apps/BodyWatch.hpp"
-#include "apps/CaseLoads.hpp"
-#include "apps/Plots.hpp"
-#include "apps/SolidProbes.hpp"
-#include "apps/io/ProbeWriter.hpp"
-#include "apps/io/Progress.hpp"
-#include "apps/io/RunReport.hpp"
-#include "apps/io/SnapshotWriter.hpp"
-#include "core/Clock.hpp"
 #include "core/Error.hpp"
 #include "solid/PlateBuilder.hpp"
-#include "solid/SolidSolver.hpp"
 
-#include <omp.h>
-
-#include <chrono>
 #include <cmath>
-#include <iostream>
-#include <numbers>
-
-#ifndef FLOESPH_VERSION
-#define FLOESPH_VERSION "unknown"
-#endif
-
-namespace fs = std::filesystem;
 
 namespace floe::app {
 
@@ -144,10 +123,6 @@ io::ParticleSetView solidView(const SolidParticles& p, SolidViewBuffers& b) {
     return v;
 }
 
-namespace {
-
-/// Plate theory for the Gray cantilever: ω² = E H² k⁴ / (12 ρ (1 − ν²)), k = kL/L, with H the
-/// thickness of the solid as built (its initial extent in y).
 Real plateOmega(const SolidSetup& s) {
     Real ylo = 1e300, yhi = -1e300;
     for (const Vec& x : s.particles.initialPosition) {
@@ -160,8 +135,6 @@ Real plateOmega(const SolidSetup& s) {
     return std::sqrt(m.youngsModulus() * H * H * std::pow(k, 4) /
                      (12.0 * m.referenceDensity() * (1.0 - std::pow(m.poissonRatio(), 2))));
 }
-
-} // namespace
 
 void rejectKeysOfOtherMode(const CaseConfig& c, bool solid) {
     // A key the run would ignore is a mistake in the case (a fluid block in a solid case does
@@ -275,144 +248,6 @@ SolidSetup buildSolidCase(const CaseConfig& c) {
         c.fail("initial.profile", "unknown profile; allowed: none gray_cantilever");
     }
     return s;
-}
-
-int runSolidCase(const fs::path& caseFile, const CaseConfig& config, const RunOptions& options) {
-    // 1. Everything that can be wrong with the input is found before anything is written.
-    Real tEnd = 0.0, snapshotInterval = 0.0, probeInterval = 0.0;
-    fs::path outDir;
-    std::vector<std::string> plots;
-    SolidSetup setup;
-    SolidProbes probes;
-    CaseLoads loads;
-    try {
-        tEnd = config.requiredReal("case.t_end", 1e-12, 1e9, "a positive time in seconds");
-        outDir = config.requiredText("output.dir");
-        snapshotInterval = config.real("output.snapshot_interval", tEnd / 20.0, 1e-12, 1e9,
-                                       "a positive time in seconds");
-        probeInterval = config.real("probes.interval", tEnd / 2000.0, 0.0, 1e9,
-                                    "a non-negative time in seconds");
-        rejectKeysOfOtherMode(config, true);
-        setup = buildSolidCase(config);
-        loads = readCaseLoads(config, setup.particles, setup.dx, std::nullopt);
-        probes = SolidProbes::fromCase(config, setup.particles, setup.dx, false, setup.bodies,
-                                       loads.moorings.size());
-        plots = checkedPlots(config);
-    } catch (const InputError& e) {
-        std::cerr << "floesph: error: " << e.what() << "\n";
-        return 2;
-    }
-    if (options.threads > 0) omp_set_num_threads(options.threads);
-    const int threads = omp_get_max_threads();
-
-    if (!prepareOutputFolder(config, outDir)) return 2;
-
-    const std::optional<GrayCantilever> gray = setup.gray;
-    const Real omega = gray ? plateOmega(setup) : 0.0;
-    SolidSolver solver(std::move(setup.particles), setup.material, setup.dx, setup.params);
-    const std::size_t nSolid = solver.particles().size();
-    const BodyWatch watch(solver.particles(), setup.bodies, std::nullopt, 0.0);
-    Field<Vec> externalForce;
-
-    io::SnapshotWriter snapshots(outDir);
-    io::ProbeWriter probeFile(outDir / "probes.csv", probes.names());
-    io::RunReport report;
-    report.set("version", std::string(FLOESPH_VERSION));
-    report.set("case_file", fs::absolute(caseFile).string());
-    report.set("case", config.flattened());
-    report.set("mode", "solid");
-    report.set("fluid_particles", 0LL);
-    report.set("solid_particles", static_cast<long long>(nSolid));
-    report.set("clamped_particles", static_cast<long long>(setup.clamped));
-    report.set("boundary_particles", 0LL);
-    report.set("threads", static_cast<long long>(threads));
-    report.set("sound_speed", solver.soundSpeed());
-    report.set("smoothing_length", solver.smoothingLength());
-    report.set("time_step", solver.stableTimeStep());
-    if (gray) {
-        // Linear plate theory for the plot (post/plot_solid_tip.py): ω, T and the tip amplitude
-        // V_f c_s / ω of the mode normalised to v_y(L) = V_f c_s.
-        io::JsonObject& g = report.object("plate_theory");
-        g.set("vf", gray->vf);
-        g.set("clamp_x", gray->clampX);
-        g.set("length", gray->length);
-        g.set("kL", GrayCantilever::kL);
-        g.set("bulk_sound_speed", setup.material.bulkSoundSpeed());
-        g.set("omega", omega);
-        g.set("period", 2.0 * std::numbers::pi / omega);
-        g.set("tip_amplitude", gray->vf * setup.material.bulkSoundSpeed() / omega);
-    }
-
-    Clock clock(tEnd, snapshotInterval);
-    SolidViewBuffers buffers;
-    std::vector<Real> probeValues;
-    io::Progress progress(tEnd, options.progress ? stderr : nullptr);
-    Real nextProbe = 0.0;
-    auto sampleProbes = [&] {
-        probes.sample(solver, probeValues, loads.moorings);
-        probeFile.write(clock.time(), probeValues);
-        nextProbe = clock.time() + probeInterval;
-    };
-    auto writeSnapshot = [&] {
-        const io::ParticleSetView v = solidView(solver.particles(), buffers);
-        snapshots.write(clock.time(), clock.steps(), std::span(&v, 1));
-    };
-
-    const auto wall0 = std::chrono::steady_clock::now();
-    auto wallSeconds = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    };
-    auto finishReport = [&](const std::string& status) {
-        const double wall = wallSeconds();
-        report.set("status", status);
-        report.set("t_reached", clock.time());
-        report.set("steps", clock.steps());
-        report.set("snapshots", static_cast<long long>(snapshots.count()));
-        report.set("wall_seconds", wall);
-        report.set("particle_steps_per_second",
-                   wall > 0
-                       ? static_cast<double>(nSolid) * static_cast<double>(clock.steps()) / wall
-                       : 0.0);
-        report.set("kinetic_energy", solver.kineticEnergy());
-        report.set("elastic_energy", solver.elasticEnergy());
-        report.write(outDir / "run.json");
-    };
-
-    try {
-        sampleProbes();
-        writeSnapshot();
-        while (!clock.finished()) {
-            // The solver keeps its own time (a plain sum of steps); the clock's compensated
-            // time is the one written, so output lands exactly on the requested times.
-            const Real dt = clock.proposeStep(solver.stableTimeStep());
-            if (loads.loads.empty()) {
-                solver.step(dt);
-            } else {
-                loads.loads.evaluate(clock.time(), solver.particles(), externalForce);
-                solver.step(dt, externalForce);
-            }
-            const bool output = clock.advance(dt);
-            watch.check(clock.time(), solver.particles());
-            if (clock.time() + 1e-12 >= nextProbe || output) sampleProbes();
-            if (output) writeSnapshot();
-            progress.update(clock.time(), clock.steps(), dt);
-        }
-        progress.finish();
-    } catch (const NumericalError& e) {
-        progress.finish();
-        probeFile.flush();
-        finishReport(std::string("failed: ") + e.what());
-        reportNumericalFailure(e, snapshots.count(), outDir);
-        return 1;
-    }
-    probeFile.flush();
-    finishReport("completed");
-    std::cerr << "floesph: " << clock.steps() << " steps, " << nSolid << " solid particles, "
-              << wallSeconds() << " s on " << threads << " thread(s); output in " << outDir.string()
-              << "\n";
-    if (options.plots && !plots.empty())
-        if (!makePlots(plots, outDir)) return 3;
-    return 0;
 }
 
 } // namespace floe::app

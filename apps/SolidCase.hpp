@@ -1,10 +1,9 @@
 #pragma once
-/// \file SolidRun.hpp
-/// `floesph run` for case.mode = solid: an elastic solid alone (no fluid), built from
-/// [solid] plates and clamps, optionally started in the first cantilever mode ([initial]).
+/// \file SolidCase.hpp
+/// The solid of a case: [solid] plates (grouped into bodies) and clamps, optionally started in
+/// the first cantilever mode ([initial]); and the solid's snapshot view.
 
 #include "apps/CaseConfig.hpp"
-#include "apps/Run.hpp"
 #include "apps/io/SnapshotWriter.hpp"
 #include "solid/ElasticMaterial.hpp"
 #include "solid/PlateBuilder.hpp"
@@ -60,8 +59,8 @@ void rejectKeysOfOtherMode(const CaseConfig& c, bool solid);
 /// line and key.
 SolidSetup buildSolidCase(const CaseConfig& c);
 
-/// Run a solid case already loaded from `caseFile`. Same exit codes as runCase.
-int runSolidCase(const std::filesystem::path& caseFile, const CaseConfig& config,
-                 const RunOptions& options);
+/// Plate theory for the Gray cantilever: ω² = E H² k⁴ / (12 ρ (1 − ν²)), k = kL/L, with H the
+/// thickness of the solid as built (its initial extent in y). Needs s.gray.
+Real plateOmega(const SolidSetup& s);
 
 } // namespace floe::app
