@@ -149,6 +149,19 @@ SpongeLayer readSponge(const CaseConfig& c, const FluidSetup& s) {
     sp.ca = c.real("sponge.ca", 0.1, 1e-12, 1.0, "a factor in (0, 1]");
     sp.na = c.real("sponge.na", 6.0, 1e-12, 1e3, "an exponent > 0");
     sp.dtRef = c.real("sponge.dt_ref", 0.0, 0.0, 1e6, "a time >= 0 in seconds (0: Z19's form)");
+    if (c.has("sponge.left_length")) {
+        if (s.wavemaker)
+            c.fail("sponge.left_length", "a left layer would damp the wavemaker's waves; it is "
+                                         "for tanks without a wavemaker");
+        sp.leftEnd = s.tank.lo[0];
+        sp.leftLength = c.requiredReal("sponge.left_length", 1e-9, kInf,
+                                       "a positive length in metres");
+        if (sp.leftEnd + sp.leftLength > sp.start)
+            c.fail("sponge.left_length", "the left layer ends at x = " +
+                                             std::to_string(sp.leftEnd + sp.leftLength) +
+                                             " m, past sponge.start = " +
+                                             std::to_string(sp.start) + " m: the layers overlap");
+    }
     return SpongeLayer(sp);
 }
 } // namespace

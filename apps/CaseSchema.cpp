@@ -108,6 +108,9 @@ const std::vector<KeySpec>& caseSchema() {
         {"sponge.length", false, "sponge length l_s [m] (> 0; x_s + l_s inside the tank)"},
         {"sponge.ca", false, "sponge strength c_a in (0, 1] (default 0.1, Z19)"},
         {"sponge.na", false, "sponge profile exponent n_a > 0 (default 6, Z19)"},
+        {"sponge.left_length", false,
+         "length l_L [m] of a second, mirrored layer at the tank's left end (tanks without a "
+         "wavemaker, e.g. a floe on still water; default none)"},
         {"sponge.dt_ref", false,
          "> 0: apply mu^(dt/dt_ref), a time-step-independent sponge (default 0: Z19 as written)"},
         {"output.dir", false,

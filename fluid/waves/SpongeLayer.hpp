@@ -14,6 +14,11 @@
 /// reference step Δt_ref whatever the actual step; it is off by default (dtRef = 0) to reproduce
 /// Z19 as written.
 ///
+/// **A second layer at the left end** (not in Z19, whose tanks have the wavemaker there): a
+/// tank with no wavemaker, such as a floe released on still water, radiates waves both ways;
+/// `leftLength` > 0 adds the mirror image of the same profile over [x_L, x_L + l_L] (x_L the
+/// tank's left end), growing towards x_L, so that both ends absorb.
+///
 /// Header-only: the factor is evaluated per particle in the solver's hot loop.
 
 #include "core/Error.hpp"
@@ -35,6 +40,8 @@ struct SpongeParams {
     Real na = 6.0;     ///< sponge.na n_a > 0: the profile exponent
     Real dtRef = 0.0;  ///< sponge.dt_ref Δt_ref [s]: > 0 enables μ^(Δt/Δt_ref); 0 = Z19's form
     int axis = 0;      ///< the coordinate along the tank (x)
+    Real leftLength = 0.0; ///< sponge.left_length l_L [m]: > 0 adds the mirrored left layer
+    Real leftEnd = 0.0;    ///< x_L: the tank's left end, where the left layer is strongest
 };
 
 class SpongeLayer {
@@ -50,16 +57,21 @@ class SpongeLayer {
         if (!(p.dtRef >= 0.0) || !std::isfinite(p.dtRef))
             fail("sponge.dt_ref", "must be >= 0 (0 disables the Δt-independent form) [s]", p.dtRef);
         if (p.axis < 0 || p.axis >= kDim) throw std::invalid_argument("SpongeLayer: bad axis");
+        if (!(p.leftLength >= 0.0) || !std::isfinite(p.leftLength))
+            fail("sponge.left_length", "must be >= 0 (0: no left layer) [m]", p.leftLength);
     }
 
     const SpongeParams& params() const { return p_; }
 
-    /// Z19 (28) μ(x).
+    /// Z19 (28) μ(x), times the mirrored left layer's when there is one.
     Real factor(Real x) const {
-        if (x <= p_.start) return 1.0;
-        if (x >= p_.start + p_.length) return 1.0 - p_.ca;
-        const Real s = (x - p_.start) / p_.length;
-        return 1.0 - p_.ca * std::expm1(std::pow(s, p_.na)) / (std::numbers::e - 1.0);
+        Real mu = profile((x - p_.start) / p_.length);
+        if (p_.leftLength > 0.0) mu *= profile((p_.leftEnd + p_.leftLength - x) / p_.leftLength);
+        return mu;
+    }
+    /// Whether x lies in a layer (μ < 1 possible).
+    bool inside(Real x) const {
+        return x > p_.start || (p_.leftLength > 0.0 && x < p_.leftEnd + p_.leftLength);
     }
 
     /// The factor actually applied after a step of length dt: μ(x), or μ(x)^(dt/Δt_ref) when the
@@ -78,11 +90,17 @@ class SpongeLayer {
                 "SpongeLayer::apply: positions and velocities differ in size");
         for (std::size_t i = 0; i < positions.size(); ++i) {
             const Real x = positions[i][p_.axis];
-            if (x > p_.start) velocities[i] *= stepFactor(x, dt);
+            if (inside(x)) velocities[i] *= stepFactor(x, dt);
         }
     }
 
   private:
+    /// 1 − c_a [exp(s^{n_a}) − 1]/(e − 1) for s in [0, 1]; 1 before, 1 − c_a beyond.
+    Real profile(Real s) const {
+        if (s <= 0.0) return 1.0;
+        if (s >= 1.0) return 1.0 - p_.ca;
+        return 1.0 - p_.ca * std::expm1(std::pow(s, p_.na)) / (std::numbers::e - 1.0);
+    }
     [[noreturn]] static void fail(const char* key, const char* what, Real value) {
         std::ostringstream msg;
         msg << key << " " << what << ", got " << value;

@@ -87,3 +87,29 @@ TEST(SpongeLayer, BadInputNamesTheKey) {
     expectInputError([&] { SpongeLayer(with([](auto& p) { p.start = NAN; })); }, "sponge.start");
     expectInputError([&] { SpongeLayer(with([](auto& p) { p.dtRef = -1.0; })); }, "sponge.dt_ref");
 }
+
+// The left layer is the mirror image of the right one; between them nothing is damped.
+TEST(SpongeLayer, LeftLayerMirrorsTheRightOne) {
+    SpongeParams p;
+    p.start = 2.2;
+    p.length = 0.8;
+    p.leftEnd = 0.0;
+    p.leftLength = 0.8;
+    const SpongeLayer s(p);
+    for (Real f : {0.0, 0.1, 0.37, 0.5, 0.9, 1.0})
+        EXPECT_NEAR(s.factor(0.8 - 0.8 * f), s.factor(2.2 + 0.8 * f), 1e-15) << f;
+    EXPECT_NEAR(s.factor(0.0), 0.9, 1e-15);
+    EXPECT_EQ(s.factor(0.8), 1.0);
+    EXPECT_EQ(s.factor(1.5), 1.0);
+    EXPECT_FALSE(s.inside(1.5));
+    EXPECT_TRUE(s.inside(0.5));
+    EXPECT_TRUE(s.inside(2.5));
+    std::vector<Vec> x(2, Vec::Zero()), v(2, Vec::Ones());
+    x[0][0] = 0.1;
+    x[1][0] = 1.5;
+    s.apply(x, v, 1e-4);
+    EXPECT_NEAR(v[0][0], s.factor(0.1), 1e-15);
+    EXPECT_EQ(v[1][0], 1.0);
+    p.leftLength = -1.0;
+    expectInputError([&] { SpongeLayer bad(p); }, "sponge.left_length");
+}
