@@ -221,3 +221,42 @@ TEST(FloeCli, AMooringLineHoldsAHangingPlateInSolidMode) {
     EXPECT_NEAR(top, 2.0 * weight, 0.05 * weight);
     EXPECT_NEAR(lowest, -2.0 * weight / 1000.0, 0.05 * 2.0 * weight / 1000.0);
 }
+
+// The momentum and energy account of a floe at rest: placed at its Archimedes draft
+// (ρ = 500 kg/m³, 0.02 m thick: 0.01 m deep), the water carries its weight, and the solid's
+// energy changes only by the interface's work (less what its artificial viscosity dissipates).
+TEST(FloeCli, AFloeAtRestIsCarriedByTheWaterAndItsEnergyIsAccountedFor) {
+    floe::test::TempDir tmp;
+    const fs::path out = tmp.path() / "out";
+    std::string text = tinyFloe(out);
+    replace(text, "plate = 0.15 0.08 0.25 0.11", "plate = 0.15 0.09 0.25 0.11");
+    replace(text, "line = 0.1525 0.0825 0.0 0.0 100 0.5\n", "");
+    replace(text, "point = 0.2 0.11 0 -1 0.002\n", "");
+    replace(text, "probe = tension mooring_tension 1\n", "");
+    replace(text, "t_end = 0.004", "t_end = 0.1");
+    const auto f = writeCase(tmp.path(), text);
+    const Result r = run("run " + f.string() + " --no-progress --no-plots");
+    ASSERT_EQ(r.code, 0) << r.output;
+    auto p = readProbes(out / "probes.csv");
+    const double weight = 500 * 0.1 * 0.02 * 9.81; // 9.81 N/m
+    double load = 0.0;
+    int n = 0;
+    for (std::size_t k = 0; k < p["t"].size(); ++k)
+        if (p["t"][k] >= 0.05) {
+            load += p["load_y"][k];
+            ++n;
+        }
+    ASSERT_GT(n, 10);
+    EXPECT_NEAR(load / n, weight, 0.01 * weight);
+    const std::size_t last = p["t"].size() - 1;
+    auto energy = [&](std::size_t k) {
+        return p["E_solid_kin"][k] + p["E_solid_el"][k] + p["E_solid_pot"][k];
+    };
+    const double change = energy(last) - energy(0);
+    const double work = p["W_interface"][last] + p["W_external"][last];
+    // The interface's work shows up in the solid, less what the solid dissipates; the scale is
+    // the weight's work over the heave, m g |Δy| (measured: ΔE − W = −0.06 % of it).
+    const double scale = weight * std::max(1e-4, std::abs(p["heave"][last]));
+    EXPECT_LT(change - work, 0.005 * scale);
+    EXPECT_GT(change - work, -0.05 * scale);
+}
