@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Floating strip under a line load against the free-free beam on a Winkler foundation.
 
-    /usr/bin/python3 post/plot_floe_point_load.py OUTDIR [--time T] [--rho-w RHO] [--g G]
-                                                  [--baseline OUTDIR0] [--set solid]
+    /usr/bin/python3 post/plot_floe_point_load.py OUTDIR [--time T] [--window W] [--no-level]
+                                                  [--rho-w RHO] [--g G] [--baseline OUTDIR0]
+                                                  [--set solid]
 
 Reference: Hetenyi (1946), post/theory/beam_on_foundation.py: D w'''' + k w = P delta(x - a),
 free ends, D = E t^3/(12(1 - nu^2)) (plane strain), k = rho_w g.
@@ -65,23 +66,67 @@ def mid_row_at(outdir, time, set_name):
     return t, path, init, disp
 
 
-def analyse(outdir, time=None, rho_w=None, g=None, baseline=None, set_name="solid"):
-    """Compare the run with the beam. Returns a dict of the numbers reported."""
+def level_change(outdir, t0, t1):
+    """Mean of the run's elevation gauges (probes named eta*) over t0 <= t <= t1, or None when
+    the run has none (or no probes.csv): the rise of the still-water level beside the strip."""
+    if not os.path.isfile(os.path.join(outdir, "probes.csv")):
+        return None
+    probes = fp.read_probes(outdir)
+    gauges = [n for n in probes if n.startswith("eta")]
+    if not gauges:
+        return None
+    t = probes["t"]
+    sel = (t >= t0 - 1e-9) & (t <= t1 + 1e-9)
+    if not np.any(sel):
+        sel = np.argmin(np.abs(t - t1))
+    return float(np.mean([np.mean(probes[n][sel]) for n in gauges]))
+
+
+def averaged_profile(outdir, time, window, y_mid, set_name):
+    """The mid-thickness row's u_y, averaged over the snapshots in [time - window, time] (the
+    one at `time` alone when window = 0): a strip at rest still rocks by a few % of its
+    deflection. Returns (snapshot time, path, initial, x, u_y, [times used])."""
+    t_snap, path, init, _ = mid_row_at(outdir, time, set_name)
+    times = [t for t, _ in fp.list_snapshots(outdir) if t_snap - window - 1e-9 <= t <= t_snap]
+    x = uy = None
+    for t in times:
+        _, _, i_k, d_k = mid_row_at(outdir, t, set_name)
+        xk, _, uk = fa.mid_row_profile(i_k, d_k, y_mid)
+        if x is None:
+            x, uy = xk, uk / len(times)
+        else:
+            uy = uy + np.interp(x, xk, uk) / len(times)
+    return t_snap, path, init, x, uy, times
+
+
+def analyse(outdir, time=None, rho_w=None, g=None, baseline=None, set_name="solid", window=0.0,
+            level=True):
+    """Compare the run with the beam. Returns a dict of the numbers reported.
+
+    `window` > 0 averages the profile over the snapshots of the last `window` seconds; `level`
+    measures the deflection from the still-water level beside the strip (the mean of the eta*
+    gauges over the same window) rather than from the initial level. In a finite tank the level
+    rises by dh as the strip sinks, and the foundation's pressure is rho g times the depth below
+    the actual level: D w'''' + k (w + dh) = P delta(x - a), so the deflection relative to the
+    level, w + dh, is Hetenyi's exactly."""
     run = fp.read_run(outdir)
     E, nu, _ = fa.solid_material(run)
-    t_snap, path, init, disp = mid_row_at(outdir, time, set_name)
-    x0, y0, x1, y1 = fa.plate_box(run, init)
+    _, _, init0, _ = mid_row_at(outdir, time, set_name)
+    x0, y0, x1, y1 = fa.plate_box(run, init0)
     L, thick = x1 - x0, y1 - y0
     X, _, _, FY = point_load(run)
     P = -FY
     rho_w = fa.water_density(run) if rho_w is None else rho_w
     g = fa.gravity(run) if g is None else g
-    x, _, uy = fa.mid_row_profile(init, disp, 0.5 * (y0 + y1))
+    t_snap, path, init, x, uy, times = averaged_profile(outdir, time, window, 0.5 * (y0 + y1),
+                                                        set_name)
+    rise = level_change(outdir, times[0], times[-1]) if level else None
+
     if baseline:
         _, _, binit, bdisp = mid_row_at(baseline, t_snap, set_name)
         bx, _, buy = fa.mid_row_profile(binit, bdisp, 0.5 * (y0 + y1))
         uy = uy - np.interp(x, bx, buy)
-    w_sph = -uy
+    w_sph = -uy + (rise if rise is not None else 0.0)
     beam = FreeBeamOnFoundation(L, plate_rigidity(E, thick, nu), rho_w * g, P, X - x0)
     w_th = beam.w(np.clip(x - x0, 0.0, L))
     # Under the load: both profiles interpolated linearly between the particle columns either
@@ -95,6 +140,7 @@ def analyse(outdir, time=None, rho_w=None, g=None, baseline=None, set_name="soli
         "outdir": outdir, "snapshot": path, "time": t_snap, "E": E, "nu": nu, "thickness": thick,
         "length": L, "x0": x0, "load_x": X, "P": P, "rho_w": rho_w, "g": g, "D": beam.D,
         "k": beam.k, "lambda": beam.lam, "lambdaL": beam.lam * L, "baseline": baseline,
+        "level_rise": rise, "snapshot_times": times,
         "x": x, "w_sph": w_sph, "w_th": w_th,
         "w_load_sph": w_load_sph, "w_load_th": w_load_th, "load_point_error": load_err,
         "w_load_exact": beam.load_point_deflection(),
@@ -131,7 +177,12 @@ def write_outputs(r, outdir):
                 f"Winkler foundation (post/theory/beam_on_foundation.py). Deflection positive "
                 f"down = -u_y of the mid-thickness row"
                 + (f", minus the unloaded run {r['baseline']}" if r["baseline"] else
-                   "; any mean gravity sinkage is included") + ".\n\n")
+                   "; any mean gravity sinkage is included")
+                + (f", relative to the still-water level beside the strip (risen by "
+                   f"{r['level_rise']:.4e} m, mean of the eta gauges)" if r["level_rise"] is not None
+                   else ", relative to the initial water level")
+                + "; profile averaged over the snapshots at t = "
+                + ", ".join(f"{t:.3g}" for t in r["snapshot_times"]) + " s.\n\n")
         f.write("| " + " | ".join(header) + " |\n|" + "---|" * len(header) + "\n")
         for row in rows:
             f.write("| " + " | ".join(row) + " |\n")
@@ -173,11 +224,16 @@ def main(argv=None):
     ap.add_argument("--baseline", default=None,
                     help="output folder of the same strip without the load: subtracted")
     ap.add_argument("--set", default="solid", help="particle set of the strip (default solid)")
+    ap.add_argument("--window", type=float, default=0.0,
+                    help="average the profile over the snapshots of the last WINDOW s (default 0)")
+    ap.add_argument("--no-level", action="store_true",
+                    help="measure from the initial water level, not the gauges' level")
     args = ap.parse_args(argv)
     try:
         if not os.path.isdir(args.outdir):
             raise fa.PostError(f"no output folder {args.outdir}")
-        r = analyse(args.outdir, args.time, args.rho_w, args.g, args.baseline, args.set)
+        r = analyse(args.outdir, args.time, args.rho_w, args.g, args.baseline, args.set,
+                    args.window, not args.no_level)
         png = write_outputs(r, args.outdir)
     except (fa.PostError, OSError, KeyError, ValueError) as e:
         fp.fail(str(e))

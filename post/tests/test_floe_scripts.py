@@ -215,6 +215,21 @@ class PointLoadTest(TempDirTest):
         self.assertLess(r["profile_error"], 1e-9)
         self.assertAlmostEqual(r["load_x"], 1.7)
 
+    def test_deflection_is_measured_from_the_risen_water_level(self):
+        # In a finite tank the strip sinks with the water level rising 1.5 mm: absolute
+        # displacement = Hetenyi's deflection relative to the level, minus the rise.
+        folder = os.path.join(self.tmp, "tank")
+        rise = 0.0015
+        self.make_run(folder, 0.0025, sink=-rise)  # u_y = -(w - rise)
+        t = np.linspace(0.0, 2.0, 201)
+        syn.write_probes(folder, {"t": t, "eta_a": rise + 1e-4 * np.sin(40 * t),
+                                  "eta_b": rise - 1e-4 * np.sin(40 * t)})
+        r = plot_floe_point_load.analyse(folder)
+        self.assertAlmostEqual(r["level_rise"], rise, delta=2e-6)
+        self.assertLess(r["profile_error"], 1e-3)
+        r = plot_floe_point_load.analyse(folder, level=False)
+        self.assertGreater(r["profile_error"], 0.1)
+
     def test_missing_input(self):
         folder = os.path.join(self.tmp, "noload")
         self.make_run(folder, 0.0025, load=False)
