@@ -3,7 +3,14 @@
 /// number of particles through the thickness, started in its first mode at V_f = 0.01 and with
 /// the default solver parameters (total-Lagrangian SFDI). Reports particle-steps per second.
 /// Run: OMP_NUM_THREADS=1 build/release/bench/bench_solid_step --benchmark_counters_tabular=true
-/// (loops run serially below 2048 particles, so only the larger plates use a second thread).
+///
+/// solidGateStep: the elastic gate's plate (cases/elastic_gate: 5 mm x 85 mm rubber, clamped
+/// over its top 6 mm, gravity and a hydrostatic load on one face as the coupling would apply)
+/// with 3, 8 and 11 particles through the thickness (153, 1088 and 2057 particles; 8 is the
+/// gate of the water 1.25 mm run), on 1 and 2 threads set inside the benchmark. Reports
+/// solid particle-steps per second (items_per_second). Run:
+///   build/release/bench/bench_solid_step --benchmark_filter=solidGateStep
+///     --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 
 #include "solid/ElasticMaterial.hpp"
 #include "solid/PlateBuilder.hpp"
@@ -52,7 +59,54 @@ void solidStep(benchmark::State& state) {
         static_cast<double>(solver.neighbours().pairCount()) / np;
 }
 
+void solidGateStep(benchmark::State& state) {
+    const long layers = state.range(0);
+    const int threadsBefore = omp_get_max_threads();
+    omp_set_num_threads(static_cast<int>(state.range(1)));
+    const Real width = 0.005, height = 0.085, clampDepth = 0.006;
+    const Real dx = width / static_cast<Real>(layers);
+    const ElasticMaterial material(12.0e6, 0.4, 1100.0);
+    Vec lo = Vec::Zero(), hi = Vec::Zero();
+    lo[0] = 0.1;
+    hi[0] = 0.1 + width;
+    hi[kUp] = height;
+    SolidParticles particles = PlateBuilder::rectangle(lo, hi, dx, material.referenceDensity());
+    Vec clampLo = lo;
+    clampLo[kUp] = height - clampDepth;
+    PlateBuilder::clamp(particles, Box{clampLo, hi});
+    // The water's pressure on the upstream face, rho g (H - y) over one spacing [N/m].
+    const Real waterDepth = 0.14, g = 9.81;
+    Field<Vec> load(particles.size(), Vec::Zero());
+    for (std::size_t i = 0; i < particles.size(); ++i)
+        if (particles.position[i][0] < lo[0] + dx)
+            load[i][0] = 1000.0 * g * (waterDepth - particles.position[i][kUp]) * dx;
+    SolidParameters parameters;
+    parameters.alpha = 0.1;
+    parameters.gravity[kUp] = -g;
+    SolidSolver solver(std::move(particles), material, dx, parameters);
+    const Real dt = solver.stableTimeStep();
+    for (int k = 0; k < 20; ++k)
+        solver.step(dt, load);
+    long steps = 0;
+    for (auto _ : state) {
+        solver.step(dt, load);
+        ++steps;
+    }
+    const auto np = static_cast<double>(solver.particles().size());
+    state.SetItemsProcessed(static_cast<long>(np) * steps);
+    state.counters["particles"] = np;
+    state.counters["threads"] = static_cast<double>(state.range(1));
+    omp_set_num_threads(threadsBefore); // the other benchmarks take theirs from OMP_NUM_THREADS
+}
+
 } // namespace
+
+BENCHMARK(solidGateStep)
+    ->ArgsProduct({{3, 8, 11}, {1, 2}})
+    ->ArgNames({"layers", "threads"})
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0)
+    ->UseRealTime();
 
 // 8, 16 and 32 particles through the thickness: 832, 3328 and 13 312 particles.
 BENCHMARK(solidStep)

@@ -2,6 +2,8 @@
 
 #include "core/Error.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -10,9 +12,9 @@
 namespace floe {
 
 namespace {
-// Below this many particles a loop runs serially: thread start-up and the barrier cost more than
-// the work, and far more when the cores are shared with other jobs.
-constexpr std::size_t kParallelMin = 2048;
+// Below this many particles a step runs on one thread: starting the team and its barriers cost
+// more than the work, and far more when the cores are shared with other jobs.
+constexpr std::size_t kParallelMin = 256;
 
 Real chooseSoundSpeed(const ElasticMaterial& m, SoundSpeed choice) {
     return choice == SoundSpeed::PWave ? m.pWaveSpeed() : m.bulkSoundSpeed();
@@ -46,6 +48,7 @@ SolidSolver::SolidSolver(SolidParticles particles, const ElasticMaterial& materi
     stressOverRho2_.assign(n, Mat::Zero());
     artificial_.assign(n, Mat::Zero());
     midPosition_.assign(n, Vec::Zero());
+    volume_.assign(n, 0.0);
     xsphVelocity_.assign(n, Vec::Zero());
     continuity_.assign(n, 0.0);
     gradient_.assign(n, Mat::Zero());
@@ -62,6 +65,34 @@ SolidSolver::SolidSolver(SolidParticles particles, const ElasticMaterial& materi
         for (std::size_t i = 0; i < n; ++i)
             sfdi_.invert(SfdiGradient::momentMatrix(i, refPosition_, refList_.of(i), kernel_),
                          momentInverse_[i]);
+        // g⁰_ij and g⁰_ji of every reference pair, in the list's order: they depend on the
+        // reference configuration alone, and the step reads them five times per pair.
+        const std::size_t pairs = refList_.pairCount();
+        refWeight_.resize(pairs);
+        refWeightBack_.resize(pairs);
+        const bool hourglass = params_.hourglassStiffness > 0.0;
+        if (hourglass) {
+            refSeparation_.resize(pairs);
+            hourglassWeight_.assign(pairs, 0.0);
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto ref = refList_.of(i);
+            const std::size_t k0 = refList_.offsets()[i];
+            for (std::size_t k = 0; k < ref.size(); ++k) {
+                const Index j = ref[k];
+                const std::size_t js = static_cast<std::size_t>(j);
+                refWeight_[k0 + k] = referenceWeightVector(i, j);
+                refWeightBack_[k0 + k] = referenceWeightVector(js, static_cast<Index>(i));
+                if (!hourglass) continue;
+                const Vec X = refPosition_[js] - refPosition_[i];
+                refSeparation_[k0 + k] = X;
+                const Real R2 = X.squaredNorm();
+                if (R2 > 0.0)
+                    hourglassWeight_[k0 + k] = refVolume_[i] * refVolume_[js] *
+                                               kernel_.W(std::sqrt(R2)) *
+                                               material_.youngsModulus() / R2;
+            }
+        }
         stressPK1_.assign(n, Mat::Zero());
         deformation_.assign(n, Mat::Identity());
     }
@@ -77,213 +108,257 @@ Vec SolidSolver::referenceWeightVector(std::size_t i, Index j) const {
 
 Mat SolidSolver::deformationGradient(std::size_t i, std::span<const Vec> x) const {
     // F_i = Σ_j (x_j − x_i) ⊗ g⁰_ij: the SFDI fit of x(X), exact (F = I at t = 0) for affine maps.
+    const auto ref = refList_.of(i);
+    const std::size_t k0 = refList_.offsets()[i];
     Mat F = Mat::Zero();
-    for (Index j : refList_.of(i))
-        F.noalias() +=
-            (x[static_cast<std::size_t>(j)] - x[i]) * referenceWeightVector(i, j).transpose();
+    for (std::size_t k = 0; k < ref.size(); ++k)
+        F.noalias() += (x[static_cast<std::size_t>(ref[k])] - x[i]) * refWeight_[k0 + k].transpose();
     return F;
 }
 
-void SolidSolver::rebuildNeighbours() {
-    // Updated Lagrangian: neighbours are those of the current configuration, rebuilt every step.
-    grid_.build(p_.position, kernel_.support());
-    list_.buildSelf(p_.position, grid_, kernel_.support());
+int SolidSolver::teamSize() const { return p_.size() >= kParallelMin ? omp_get_max_threads() : 1; }
+
+void SolidSolver::prepareParticle(std::size_t i) {
+    const Real rho = p_.density[i];
+    if (params_.momentumForm == MomentumForm::Z19) stressOverRho2_[i] = p_.stress[i] / (rho * rho);
+    if (params_.artificialStressEpsilon > 0.0) artificial_[i] = artStress_.tensor(p_.stress[i], rho);
+    if (params_.momentumForm == MomentumForm::SfdiAdjoint)
+        sfdi_.invert(SfdiGradient::momentMatrix(i, p_.position, list_.of(i), kernel_),
+                     momentInverse_[i]);
+    if (params_.momentumForm == MomentumForm::TotalLagrangian) {
+        // First Piola–Kirchhoff stress P = J σ F⁻ᵀ (in-plane; plane strain F_zz = 1).
+        const Mat F = deformationGradient(i, p_.position);
+        deformation_[i] = F;
+        stressPK1_[i] = F.determinant() * p_.stress[i] * F.inverse().transpose();
+    }
 }
 
-void SolidSolver::computeAcceleration() {
-    const std::size_t n = p_.size();
-    const bool useArtificial = params_.artificialStressEpsilon > 0.0;
-    const bool adjoint = params_.momentumForm == MomentumForm::SfdiAdjoint;
-    const bool totalLagrangian = params_.momentumForm == MomentumForm::TotalLagrangian;
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-        const Real rho = p_.density[i];
-        stressOverRho2_[i] = p_.stress[i] / (rho * rho);
-        if (useArtificial) artificial_[i] = artStress_.tensor(p_.stress[i], rho);
-        if (adjoint)
-            sfdi_.invert(SfdiGradient::momentMatrix(i, p_.position, list_.of(i), kernel_),
-                         momentInverse_[i]);
-        if (totalLagrangian) {
-            // First Piola–Kirchhoff stress P = J σ F⁻ᵀ (in-plane; plane strain F_zz = 1).
-            const Mat F = deformationGradient(i, p_.position);
-            deformation_[i] = F;
-            stressPK1_[i] = F.determinant() * p_.stress[i] * F.inverse().transpose();
-        }
-    }
-
+template <MomentumForm Form, bool Artificial>
+Vec SolidSolver::internalAcceleration(std::size_t i) const {
+    // Form and Artificial are template parameters so that each combination compiles to its own
+    // loop, with the pair tensor T in registers (a run-time choice of its initial value kept it
+    // in memory, and the scalar writes to its diagonal then stalled the vector reads of it).
+    constexpr bool useArtificial = Artificial;
+    constexpr bool adjoint = Form == MomentumForm::SfdiAdjoint;
+    constexpr bool totalLagrangian = Form == MomentumForm::TotalLagrangian;
+    // With the SFDI-adjoint and TL forms T starts at zero, so a pair that is not approaching
+    // adds zero to a when there is no artificial stress, and TL skips it: the sum is the same,
+    // because an accumulator that starts at +0 is never −0, and x + (±0) = x for such an x.
+    constexpr bool skipSeparating = totalLagrangian && !useArtificial;
     const Real h = kernel_.h();
     const Real eta2 = 0.01 * h * h;
     const Real alpha = params_.alpha, beta = params_.beta;
-    const Real gammaHG = totalLagrangian ? params_.hourglassStiffness : 0.0;
-    const Real youngs = material_.youngsModulus();
     // Momentum Z19 (17) / NUMERICS §3, over the full (both-directions) list, so each i is
     // written by one thread only:
     //   dv_i/dt = Σ_j m_j (σ_i/ρ_i² + σ_j/ρ_j² − Π_ij I + f_ij^n (R_i + R_j)) ∇_i W_ij.
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec xi = p_.position[i];
-        const Vec vi = p_.velocity[i];
-        const Real rhoi = p_.density[i];
-        Vec a = Vec::Zero();
-        for (Index j : list_.of(i)) {
-            const Vec rij = xi - p_.position[j];
-            const Real r2 = rij.squaredNorm();
-            const Real r = std::sqrt(r2);
-            const Vec gradW = kernel_.gradW(rij, r);
-            Mat T = (adjoint || totalLagrangian) ? Mat::Zero()
-                                                 : Mat(stressOverRho2_[i] + stressOverRho2_[j]);
-            // Monaghan (1992) viscosity on approaching pairs only (NUMERICS §2).
-            const Real vr = (vi - p_.velocity[j]).dot(rij);
-            if (vr < 0.0) {
-                const Real mu = h * vr / (r2 + eta2);
-                const Real rhoBar = 0.5 * (rhoi + p_.density[j]);
-                const Real Pi = (-alpha * c_ * mu + beta * mu * mu) / rhoBar;
-                T.diagonal().array() -= Pi;
-            }
-            if (useArtificial)
-                T += artStress_.pairFactor(kernel_.W(r)) * (artificial_[i] + artificial_[j]);
-            a.noalias() += p_.mass[j] * (T * gradW);
-            if (adjoint && r2 > 0.0) {
-                // g_ij = w M_i⁻¹ r_ji and g_ji = w M_j⁻¹ r_ij, w = W_ij/r² (SfdiGradient).
-                const Real w = kernel_.W(r) / r2;
-                const Vec gij = -w * (momentInverse_[i] * rij);
-                const Vec gji = w * (momentInverse_[j] * rij);
-                a.noalias() +=
-                    (p_.volume(i) * (p_.stress[i] * gij) - p_.volume(j) * (p_.stress[j] * gji)) /
-                    p_.mass[i];
-            }
+    const Vec xi = p_.position[i];
+    const Vec vi = p_.velocity[i];
+    const Real rhoi = p_.density[i];
+    Vec a = Vec::Zero();
+    for (Index j : list_.of(i)) {
+        const Vec rij = xi - p_.position[j];
+        // Monaghan (1992) viscosity on approaching pairs only (NUMERICS §2).
+        const Real vr = (vi - p_.velocity[j]).dot(rij);
+        if (skipSeparating && !(vr < 0.0)) continue;
+        const Real r2 = rij.squaredNorm();
+        const Real r = std::sqrt(r2);
+        const Vec gradW = kernel_.gradW(rij, r);
+        Mat T;
+        if constexpr (Form == MomentumForm::Z19)
+            T = stressOverRho2_[i] + stressOverRho2_[j];
+        else
+            T.setZero();
+        if (vr < 0.0) {
+            const Real mu = h * vr / (r2 + eta2);
+            const Real rhoBar = 0.5 * (rhoi + p_.density[j]);
+            const Real Pi = (-alpha * c_ * mu + beta * mu * mu) / rhoBar;
+            T.diagonal().array() -= Pi;
         }
-        if (totalLagrangian) {
-            // m_i a_i = Σ_j (V⁰_i P_i g⁰_ij − V⁰_j P_j g⁰_ji) over the reference neighbours
-            // (MomentumForm::TotalLagrangian): −∂/∂x_i of Σ_k V⁰_k P_k : F_k.
-            Vec f = Vec::Zero();
-            for (Index j : refList_.of(i)) {
-                const std::size_t js = static_cast<std::size_t>(j);
-                f.noalias() += refVolume_[i] * (stressPK1_[i] * referenceWeightVector(i, j)) -
-                               refVolume_[js] * (stressPK1_[js] *
-                                                 referenceWeightVector(js, static_cast<Index>(i)));
-            }
-            if (gammaHG > 0.0) {
-                // Ganzenmüller (2015): δ^i_ij = (F_i X_ij − x_ij)·x_ij/|x_ij|, X_ij = X_j − X_i,
-                // f_i = −½ γ Σ_j V⁰_i V⁰_j W(|X_ij|) E/|X_ij|² (δ^i_ij + δ^j_ji) x_ij/|x_ij|.
-                for (Index j : refList_.of(i)) {
-                    const std::size_t js = static_cast<std::size_t>(j);
-                    const Vec X = refPosition_[js] - refPosition_[i];
-                    const Vec x = p_.position[js] - p_.position[i];
-                    const Real R2 = X.squaredNorm(), r = x.norm();
-                    if (!(R2 > 0.0) || !(r > 0.0)) continue;
-                    const Vec e = x / r;
-                    const Real di = (deformation_[i] * X - x).dot(e);
-                    const Real dj = (deformation_[js] * X - x).dot(e); // F_j X_ji − x_ji = −(…)
-                    const Real c =
-                        refVolume_[i] * refVolume_[js] * kernel_.W(std::sqrt(R2)) * youngs / R2;
-                    f.noalias() += (0.5 * gammaHG * c * (di + dj)) * (-e);
-                }
-            }
-            a.noalias() += f / p_.mass[i];
+        if constexpr (useArtificial)
+            T += artStress_.pairFactor(kernel_.W(r)) * (artificial_[i] + artificial_[j]);
+        a.noalias() += p_.mass[j] * (T * gradW);
+        if (adjoint && r2 > 0.0) {
+            // g_ij = w M_i⁻¹ r_ji and g_ji = w M_j⁻¹ r_ij, w = W_ij/r² (SfdiGradient).
+            const Real w = kernel_.W(r) / r2;
+            const Vec gij = -w * (momentInverse_[i] * rij);
+            const Vec gji = w * (momentInverse_[j] * rij);
+            a.noalias() +=
+                (p_.volume(i) * (p_.stress[i] * gij) - p_.volume(j) * (p_.stress[j] * gji)) /
+                p_.mass[i];
         }
-        accInternal_[i] = a;
     }
-    ratesValid_ = true;
+    if constexpr (totalLagrangian) {
+        // m_i a_i = Σ_j (V⁰_i P_i g⁰_ij − V⁰_j P_j g⁰_ji) over the reference neighbours
+        // (MomentumForm::TotalLagrangian): −∂/∂x_i of Σ_k V⁰_k P_k : F_k.
+        const auto ref = refList_.of(i);
+        const std::size_t k0 = refList_.offsets()[i];
+        Vec f = Vec::Zero();
+        for (std::size_t k = 0; k < ref.size(); ++k) {
+            const std::size_t js = static_cast<std::size_t>(ref[k]);
+            f.noalias() += refVolume_[i] * (stressPK1_[i] * refWeight_[k0 + k]) -
+                           refVolume_[js] * (stressPK1_[js] * refWeightBack_[k0 + k]);
+        }
+        const Real gammaHG = params_.hourglassStiffness;
+        if (gammaHG > 0.0) {
+            // Ganzenmüller (2015): δ^i_ij = (F_i X_ij − x_ij)·x_ij/|x_ij|, X_ij = X_j − X_i,
+            // f_i = −½ γ Σ_j V⁰_i V⁰_j W(|X_ij|) E/|X_ij|² (δ^i_ij + δ^j_ji) x_ij/|x_ij|.
+            for (std::size_t k = 0; k < ref.size(); ++k) {
+                const std::size_t js = static_cast<std::size_t>(ref[k]);
+                const Vec& X = refSeparation_[k0 + k];
+                const Vec x = p_.position[js] - p_.position[i];
+                const Real R2 = X.squaredNorm(), r = x.norm();
+                if (!(R2 > 0.0) || !(r > 0.0)) continue;
+                const Vec e = x / r;
+                const Real di = (deformation_[i] * X - x).dot(e);
+                const Real dj = (deformation_[js] * X - x).dot(e); // F_j X_ji − x_ji = −(…)
+                const Real c = hourglassWeight_[k0 + k];
+                f.noalias() += (0.5 * gammaHG * c * (di + dj)) * (-e);
+            }
+        }
+        a.noalias() += f / p_.mass[i];
+    }
+    return a;
 }
 
-void SolidSolver::kick(Real halfDt, std::span<const Vec> externalForce) {
+void SolidSolver::computeAcceleration() {
+    // Updated Lagrangian: neighbours are those of the current configuration, rebuilt every step.
+    list_.buildSelf(p_.position, grid_, kernel_.support());
     const std::size_t n = p_.size();
-    const bool haveForce = !externalForce.empty();
-    const Vec g = params_.gravity;
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-        if (p_.clamped[i]) {
-            // Prescribed motion: zero velocity, hence zero acceleration.
-            p_.velocity[i].setZero();
-            p_.acceleration[i].setZero();
-            continue;
-        }
-        Vec a = accInternal_[i] + g;
-        if (haveForce) a += externalForce[i] / p_.mass[i];
-        p_.acceleration[i] = a;
-        p_.velocity[i] += halfDt * a;
-    }
-}
-
-void SolidSolver::drift(Real dt) {
-    const std::size_t n = p_.size();
-    const Real halfDt = 0.5 * dt;
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+#pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
-        midPosition_[i] = p_.position[i] + halfDt * p_.velocity[i];
+        prepareParticle(i);
+    const bool art = params_.artificialStressEpsilon > 0.0;
+    switch (params_.momentumForm) {
+    case MomentumForm::Z19:
+        art ? accelerationPass<MomentumForm::Z19, true>()
+            : accelerationPass<MomentumForm::Z19, false>();
+        break;
+    case MomentumForm::SfdiAdjoint:
+        art ? accelerationPass<MomentumForm::SfdiAdjoint, true>()
+            : accelerationPass<MomentumForm::SfdiAdjoint, false>();
+        break;
+    case MomentumForm::TotalLagrangian:
+        art ? accelerationPass<MomentumForm::TotalLagrangian, true>()
+            : accelerationPass<MomentumForm::TotalLagrangian, false>();
+        break;
+    }
+}
 
-    const Real eps = params_.xsph;
-    const VelocityGradient gradientChoice = params_.velocityGradient;
+template <MomentumForm Form, bool Artificial> void SolidSolver::accelerationPass() {
+    const std::size_t n = p_.size();
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+        accInternal_[i] = internalAcceleration<Form, Artificial>(i);
+}
+
+void SolidSolver::kickParticle(std::size_t i, Real halfDt, std::span<const Vec> externalForce) {
+    if (p_.clamped[i]) {
+        // Prescribed motion: zero velocity, hence zero acceleration.
+        p_.velocity[i].setZero();
+        p_.acceleration[i].setZero();
+        return;
+    }
+    Vec a = accInternal_[i] + params_.gravity;
+    if (!externalForce.empty()) a += externalForce[i] / p_.mass[i];
+    p_.acceleration[i] = a;
+    p_.velocity[i] += halfDt * a;
+}
+
+template <bool TotalLagrangian, VelocityGradient Gradient>
+void SolidSolver::driftRates(std::size_t i) {
     const std::span<const Vec> x = midPosition_;
     const std::span<const Vec> v = p_.velocity;
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto nb = list_.of(i);
-        // Continuity (Z19 (1)): Dρ_i/Dt = ρ_i Σ_j V_j v_ij·∇_i W_ij = ρ_i c_i;
-        // XSPH (Z19 (18)): ε̄ Σ_j V_j (v_j − v_i) W_ij;
-        // kernel velocity gradient B_i = Σ_j V_j (v_j − v_i) ⊗ ∇_i W_ij and its renormalisation
-        // A_i = Σ_j V_j (r_j − r_i) ⊗ ∇_i W_ij (Randles & Libersky 1996), for the options.
-        const Vec xi = x[i];
-        const Vec vi = v[i];
-        Real c = 0.0;
-        Vec dv = Vec::Zero();
-        Mat B = Mat::Zero(), A = Mat::Zero();
-        for (Index j : nb) {
-            const Vec rij = xi - x[j];
-            const Real r = rij.norm();
-            const Real Vj = p_.mass[j] / p_.density[j];
-            const Vec vij = vi - v[j];
-            const Vec gradW = kernel_.gradW(rij, r);
-            c += Vj * vij.dot(gradW);
-            dv.noalias() -= (Vj * kernel_.W(r)) * vij;
-            if (gradientChoice != VelocityGradient::Sfdi) {
-                B.noalias() -= Vj * vij * gradW.transpose();
-                A.noalias() -= Vj * rij * gradW.transpose();
-            }
-        }
-        continuity_[i] = c;
-        xsphVelocity_[i] = eps * dv;
-        if (params_.momentumForm == MomentumForm::TotalLagrangian) {
-            // L = Ḟ F⁻¹ with F, Ḟ from the reference weights at the mid-step positions.
-            Mat Fdot = Mat::Zero();
-            for (Index j : refList_.of(i))
-                Fdot.noalias() +=
-                    (v[static_cast<std::size_t>(j)] - vi) * referenceWeightVector(i, j).transpose();
-            gradient_[i] = Fdot * deformationGradient(i, x).inverse();
-            continue;
-        }
-        switch (gradientChoice) {
-        case VelocityGradient::Sfdi:
-            // SFDI gradient (Z19 (19), NUMERICS §3) at the mid-step configuration.
-            gradient_[i] = sfdi_.gradient(i, x, v, nb, kernel_);
-            break;
-        case VelocityGradient::Kernel:
-            gradient_[i] = B;
-            break;
-        case VelocityGradient::KernelCorrected: {
-            // A_i = −Σ_j V_j r_ij ⊗ r_ij (1/r dW/dr) is symmetric positive semi-definite
-            // (∇W ∥ r_ij), ≈ I in the interior; invert it with the pseudo-inverse rule of SFDI
-            // (an isolated particle gets L = 0).
-            Mat Ainv;
-            sfdi_.invert(A, Ainv);
-            gradient_[i] = B * Ainv;
-            break;
-        }
+    const VelocityGradient gradientChoice = params_.velocityGradient;
+    const auto nb = list_.of(i);
+    // Continuity (Z19 (1)): Dρ_i/Dt = ρ_i Σ_j V_j v_ij·∇_i W_ij = ρ_i c_i;
+    // XSPH (Z19 (18)): ε̄ Σ_j V_j (v_j − v_i) W_ij;
+    // kernel velocity gradient B_i = Σ_j V_j (v_j − v_i) ⊗ ∇_i W_ij and its renormalisation
+    // A_i = Σ_j V_j (r_j − r_i) ⊗ ∇_i W_ij (Randles & Libersky 1996), for the options.
+    const Vec xi = x[i];
+    const Vec vi = v[i];
+    Real c = 0.0;
+    Vec dv = Vec::Zero();
+    Mat B = Mat::Zero(), A = Mat::Zero();
+    for (Index j : nb) {
+        const Vec rij = xi - x[j];
+        const Real r = rij.norm();
+        const Real Vj = volume_[j];
+        const Vec vij = vi - v[j];
+        const Vec gradW = kernel_.gradW(rij, r);
+        c += Vj * vij.dot(gradW);
+        dv.noalias() -= (Vj * kernel_.W(r)) * vij;
+        if (gradientChoice != VelocityGradient::Sfdi) {
+            B.noalias() -= Vj * vij * gradW.transpose();
+            A.noalias() -= Vj * rij * gradW.transpose();
         }
     }
+    continuity_[i] = c;
+    xsphVelocity_[i] = params_.xsph * dv;
+    if (params_.momentumForm == MomentumForm::TotalLagrangian) {
+        const auto ref = refList_.of(i);
+        const std::size_t k0 = refList_.offsets()[i];
+        Mat Fdot = Mat::Zero(), F = Mat::Zero();
+        for (std::size_t k = 0; k < ref.size(); ++k) {
+            const std::size_t js = static_cast<std::size_t>(ref[k]);
+            const Vec& g = refWeight_[k0 + k];
+            Fdot.noalias() += (v[js] - vi) * g.transpose();
+            F.noalias() += (x[js] - x[i]) * g.transpose();
+        }
+        gradient_[i] = Fdot * F.inverse();
+        return;
+    }
+    switch (gradientChoice) {
+    case VelocityGradient::Sfdi:
+        gradient_[i] = sfdi_.gradient(i, x, v, nb, kernel_);
+        break;
+    case VelocityGradient::Kernel:
+        gradient_[i] = B;
+        break;
+    case VelocityGradient::KernelCorrected: {
+        Mat Ainv;
+        sfdi_.invert(A, Ainv);
+        gradient_[i] = B * Ainv;
+        break;
+    }
+    }
+}
 
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-        const Mat& L = gradient_[i];
-        p_.strainRate[i] = HookeJaumann::strainRate(L);
-        p_.spin[i] = HookeJaumann::spin(L);
-        hooke_.advance(p_.stress[i], p_.stressZZ[i], L, dt);
-        // Implicit midpoint of Dρ/Dt = ρ c: time-symmetric, second order.
-        const Real q = halfDt * continuity_[i];
-        p_.density[i] *= (1.0 + q) / (1.0 - q);
-        if (!p_.clamped[i]) p_.position[i] += dt * (p_.velocity[i] + xsphVelocity_[i]);
+void SolidSolver::driftRatesPass() {
+    // One compiled loop per option, as for the momentum sum.
+    if (params_.momentumForm == MomentumForm::TotalLagrangian) {
+        driftRatesPass<true, VelocityGradient::Sfdi>(); // TL requires SFDI (validate())
+        return;
     }
+    switch (params_.velocityGradient) {
+    case VelocityGradient::Sfdi:
+        driftRatesPass<false, VelocityGradient::Sfdi>();
+        break;
+    case VelocityGradient::Kernel:
+        driftRatesPass<false, VelocityGradient::Kernel>();
+        break;
+    case VelocityGradient::KernelCorrected:
+        driftRatesPass<false, VelocityGradient::KernelCorrected>();
+        break;
+    }
+}
+
+template <bool TotalLagrangian, VelocityGradient Gradient> void SolidSolver::driftRatesPass() {
+    const std::size_t n = p_.size();
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+        driftRates<TotalLagrangian, Gradient>(i);
+}
+
+void SolidSolver::advanceParticle(std::size_t i, Real dt) {
+    const Real halfDt = 0.5 * dt;
+    const Mat& L = gradient_[i];
+    p_.strainRate[i] = HookeJaumann::strainRate(L);
+    p_.spin[i] = HookeJaumann::spin(L);
+    hooke_.advance(p_.stress[i], p_.stressZZ[i], L, dt);
+    // Implicit midpoint of Dρ/Dt = ρ c: time-symmetric, second order.
+    const Real q = halfDt * continuity_[i];
+    p_.density[i] *= (1.0 + q) / (1.0 - q);
+    if (!p_.clamped[i]) p_.position[i] += dt * (p_.velocity[i] + xsphVelocity_[i]);
 }
 
 void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
@@ -294,37 +369,75 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
         throw InputError("solid solver: external force has " +
                          std::to_string(externalForce.size()) + " entries for " +
                          std::to_string(p_.size()) + " particles");
+    const std::size_t n = p_.size();
+    const int team = teamSize();
+    list_.prepare(team, n);
     if (!ratesValid_) {
-        for (std::size_t i = 0; i < p_.size(); ++i)
+        for (std::size_t i = 0; i < n; ++i)
             if (p_.clamped[i]) p_.velocity[i].setZero();
-        rebuildNeighbours();
-        computeAcceleration();
+        grid_.build(p_.position, kernel_.support());
+        computeAcceleration(); // once, on one thread
+
+        ratesValid_ = true;
     }
-    kick(0.5 * dt, externalForce);
-    drift(dt);
+    const Real halfDt = 0.5 * dt;
+    badParticle_ = n;
+    // 1. kick, 2. drift (rates at the mid-step state, then the update), check.
+#pragma omp parallel num_threads(team)
+    {
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            kickParticle(i, halfDt, externalForce);
+            midPosition_[i] = p_.position[i] + halfDt * p_.velocity[i];
+            volume_[i] = p_.mass[i] / p_.density[i];
+        }
+        driftRatesPass();
+        std::size_t first = n;
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i) {
+            advanceParticle(i, dt);
+            if (first == n && !particleOk(i)) first = i;
+        }
+        reportBad(first);
+    }
     time_ += dt;
     ++steps_;
-    checkState(); // before the neighbour search sees a bad position
-    rebuildNeighbours();
-    computeAcceleration();
-    kick(0.5 * dt, externalForce);
-    checkState();
+    throwIfBad(); // before the neighbour search sees a bad position
+    // 3. rebuild and a^{n+1}, 4. kick, check. The grid is one O(n) counting sort, on one thread.
+    grid_.build(p_.position, kernel_.support());
+#pragma omp parallel num_threads(team)
+    {
+        computeAcceleration();
+        std::size_t first = n;
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i) {
+            kickParticle(i, halfDt, externalForce);
+            if (first == n && !particleOk(i)) first = i;
+        }
+        reportBad(first);
+    }
+    throwIfBad();
 }
 
-void SolidSolver::checkState() const {
-    const std::size_t n = p_.size();
+bool SolidSolver::particleOk(std::size_t i) const {
     const Real rho0 = material_.referenceDensity();
     const Real lo = params_.densityMin * rho0, hi = params_.densityMax * rho0;
-    std::size_t first = std::numeric_limits<std::size_t>::max();
-#pragma omp parallel for schedule(static) if (n >= kParallelMin) reduction(min : first)
-    for (std::size_t i = 0; i < n; ++i) {
-        const bool ok = p_.position[i].allFinite() && p_.velocity[i].allFinite() &&
-                        p_.stress[i].allFinite() && std::isfinite(p_.stressZZ[i]) &&
-                        p_.density[i] >= lo && p_.density[i] <= hi; // false for NaN too
-        if (!ok && i < first) first = i;
-    }
-    if (first == std::numeric_limits<std::size_t>::max()) return;
-    const std::size_t i = first;
+    return p_.position[i].allFinite() && p_.velocity[i].allFinite() &&
+           p_.stress[i].allFinite() && std::isfinite(p_.stressZZ[i]) && p_.density[i] >= lo &&
+           p_.density[i] <= hi; // false for NaN too
+}
+
+void SolidSolver::reportBad(std::size_t first) {
+    // The first index over all threads: the same particle whoever found it.
+#pragma omp critical(floe_solid_check)
+    if (first < badParticle_) badParticle_ = first;
+}
+
+void SolidSolver::throwIfBad() const {
+    if (badParticle_ >= p_.size()) return;
+    const std::size_t i = badParticle_;
+    const Real rho0 = material_.referenceDensity();
+    const Real lo = params_.densityMin * rho0, hi = params_.densityMax * rho0;
     std::string what;
     if (!p_.position[i].allFinite())
         what = "position is not finite";
@@ -346,10 +459,12 @@ void SolidSolver::checkState() const {
     throw NumericalError(msg.str());
 }
 
+// The energies are summed on one thread in index order, so that they too are the same for any
+// thread count (an OpenMP reduction adds its partial sums in an order that depends on it); they
+// are O(n) and read only for output.
 Real SolidSolver::kineticEnergy() const {
     Real e = 0.0;
     const std::size_t n = p_.size();
-#pragma omp parallel for schedule(static) if (n >= kParallelMin) reduction(+ : e)
     for (std::size_t i = 0; i < n; ++i)
         e += 0.5 * p_.mass[i] * p_.velocity[i].squaredNorm();
     return e;
@@ -359,7 +474,6 @@ Real SolidSolver::elasticEnergy() const {
     const Real G = material_.shearModulus(), K = material_.bulkModulus();
     Real e = 0.0;
     const std::size_t n = p_.size();
-#pragma omp parallel for schedule(static) if (n >= kParallelMin) reduction(+ : e)
     for (std::size_t i = 0; i < n; ++i) {
         const Real pr = pressureOf(p_.stress[i], p_.stressZZ[i]);
         const Real ss = deviatorSquared(p_.stress[i], p_.stressZZ[i]);
@@ -371,7 +485,6 @@ Real SolidSolver::elasticEnergy() const {
 Real SolidSolver::gravityPotentialEnergy() const {
     Real e = 0.0;
     const std::size_t n = p_.size();
-#pragma omp parallel for schedule(static) if (n >= kParallelMin) reduction(+ : e)
     for (std::size_t i = 0; i < n; ++i)
         e -= p_.mass[i] * params_.gravity.dot(p_.position[i]);
     return e;

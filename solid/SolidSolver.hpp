@@ -17,6 +17,7 @@
 #include "solid/SfdiGradient.hpp"
 #include "solid/SolidParameters.hpp"
 #include "solid/SolidParticles.hpp"
+#include "solid/TeamPairList.hpp"
 
 #include <span>
 
@@ -38,6 +39,11 @@ namespace floe {
 /// and symplectic; the viscosity in a^{n+1} uses v^{n+½} (it is dissipative anyway).
 /// a^{n+1} is kept for the first kick of the next step, so each step costs one gradient pass and
 /// one momentum pass.
+///
+/// Threads: a step is two parallel regions (kick, drift and check; neighbour rebuild, rates,
+/// kick and check) whose loops share the particles out by index. Every particle's arithmetic
+/// is the same whoever computes it, and every sum runs over a list in a fixed order, so the
+/// results are bit-for-bit the same for any thread count.
 class SolidSolver {
   public:
     /// `spacing` is the initial particle spacing Δx_s (h_s = kappa Δx_s; Δd of the artificial
@@ -62,7 +68,7 @@ class SolidSolver {
     /// The sound speed chosen by parameters().soundSpeed.
     Real soundSpeed() const { return c_; }
     /// The neighbour list at the current positions (valid after the first step).
-    const NeighbourList& neighbours() const { return list_; }
+    const TeamPairList& neighbours() const { return list_; }
 
     /// Simulated time (sum of the steps taken) and step count.
     Real time() const { return time_; }
@@ -86,11 +92,35 @@ class SolidSolver {
     Real gravityPotentialEnergy() const;
 
   private:
-    void rebuildNeighbours();
+    // The watchdog: a particle is bad if its position, velocity or stress is not finite or
+    // its density is outside [densityMin, densityMax] ρ0 (or NaN).
+    bool particleOk(std::size_t i) const;
+    /// Fold one thread's first bad index into badParticle_ (from a parallel region).
+    void reportBad(std::size_t first);
+    /// Throw the watchdog's NumericalError naming badParticle_, if it is a particle.
+    void throwIfBad() const;
+
+    /// The neighbour list at the current positions (grid_ built on them by the caller: the
+    /// grid throws for a runaway particle, which must not happen inside a parallel region),
+    /// then a^{n+1} into accInternal_. Work-shared: every thread of a parallel region calls
+    /// it, or one thread outside any.
     void computeAcceleration();
-    void kick(Real halfDt, std::span<const Vec> externalForce);
-    void drift(Real dt);
-    void checkState() const;
+    /// Per-particle inputs of the momentum sum: σ/ρ², R_i, M_i⁻¹ or F_i and P_i.
+    void prepareParticle(std::size_t i);
+    /// accInternal_ for every particle (work-shared), one instantiation per option.
+    template <MomentumForm Form, bool Artificial> void accelerationPass();
+    /// The momentum-equation acceleration of particle i without gravity and F/m.
+    template <MomentumForm Form, bool Artificial> Vec internalAcceleration(std::size_t i) const;
+    void kickParticle(std::size_t i, Real halfDt, std::span<const Vec> externalForce);
+    /// driftRates for every particle (work-shared), one instantiation per option.
+    void driftRatesPass();
+    template <bool TotalLagrangian, VelocityGradient Gradient> void driftRatesPass();
+    /// Velocity gradient, continuity sum and XSPH velocity of particle i at the mid-step state.
+    template <bool TotalLagrangian, VelocityGradient Gradient> void driftRates(std::size_t i);
+    /// Stress, density and position update of particle i from its drift rates.
+    void advanceParticle(std::size_t i, Real dt);
+    /// Threads for this particle count (1 below the parallel threshold).
+    int teamSize() const;
 
     SolidParticles p_;
     ElasticMaterial material_;
@@ -103,28 +133,35 @@ class SolidSolver {
     SfdiGradient sfdi_;
 
     CellGrid grid_;
-    NeighbourList list_;
+    TeamPairList list_;
     bool ratesValid_ = false;
     Real time_ = 0.0;
     long long steps_ = 0;
+    std::size_t badParticle_ = 0; ///< first particle failing the check, or size()
 
     // Work buffers, sized once: no allocation per step.
     Field<Vec> accInternal_;    ///< momentum-equation acceleration without gravity and F/m
-    Field<Mat> stressOverRho2_; ///< σ_i/ρ_i²
+    Field<Mat> stressOverRho2_; ///< σ_i/ρ_i² (Z19 form only)
     Field<Mat> artificial_;     ///< R_i
     Field<Vec> midPosition_;    ///< x^n + ½Δt v^{n+½}
+    Field<Real> volume_;        ///< m_i/ρ_i at the start of the drift
     Field<Vec> xsphVelocity_;   ///< ε̄ Σ V_j (v_j − v_i) W_ij
     Field<Real> continuity_;    ///< c_i = Σ V_j v_ij·∇_i W_ij
     Field<Mat> gradient_;       ///< L_i
     Field<Mat> momentInverse_;  ///< M_i⁻¹ (SfdiAdjoint), M⁰_i⁻¹ (TotalLagrangian)
 
-    // MomentumForm::TotalLagrangian: the reference configuration, fixed at construction.
+    // MomentumForm::TotalLagrangian: the reference configuration, fixed at construction, and
+    // what follows from it alone (computed once instead of every step).
     Field<Vec> refPosition_; ///< X_i
     Field<Real> refVolume_;  ///< V⁰_i
     NeighbourList refList_;  ///< neighbours of X_i within the kernel support
+    Field<Vec> refWeight_;   ///< g⁰_ij for the k-th pair (i, j) of refList_
+    Field<Vec> refWeightBack_; ///< g⁰_ji for the same pair
+    Field<Vec> refSeparation_; ///< X_j − X_i (hourglass control only)
+    Field<Real> hourglassWeight_; ///< V⁰_i V⁰_j W(|X_ij|) E/|X_ij|² (hourglass control only)
     Field<Mat> stressPK1_;   ///< P_i = J_i σ_i F_i⁻ᵀ at the current positions
     Field<Mat> deformation_; ///< F_i at the current positions (TotalLagrangian)
-    /// F_i and (with velocities) Ḟ_i at positions x from the reference weights.
+    /// F_i at positions x from the reference weights.
     Mat deformationGradient(std::size_t i, std::span<const Vec> x) const;
     Vec referenceWeightVector(std::size_t i, Index j) const; ///< g⁰_ij
 };
