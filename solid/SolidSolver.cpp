@@ -264,7 +264,6 @@ void SolidSolver::kickParticle(std::size_t i, Real halfDt, std::span<const Vec> 
     p_.velocity[i] += halfDt * a;
 }
 
-template <bool TotalLagrangian, VelocityGradient Gradient>
 void SolidSolver::driftRates(std::size_t i) {
     const std::span<const Vec> x = midPosition_;
     const std::span<const Vec> v = p_.velocity;
@@ -274,6 +273,9 @@ void SolidSolver::driftRates(std::size_t i) {
     // XSPH (Z19 (18)): ε̄ Σ_j V_j (v_j − v_i) W_ij;
     // kernel velocity gradient B_i = Σ_j V_j (v_j − v_i) ⊗ ∇_i W_ij and its renormalisation
     // A_i = Σ_j V_j (r_j − r_i) ⊗ ∇_i W_ij (Randles & Libersky 1996), for the options.
+    // Unlike the momentum sum this loop is not compiled once per option: without the B and A
+    // code the compiler fuses the products of the sums above into FMAs differently, and c and
+    // the XSPH velocity then differ in the last bit from the previous code's.
     const Vec xi = x[i];
     const Vec vi = v[i];
     Real c = 0.0;
@@ -295,6 +297,8 @@ void SolidSolver::driftRates(std::size_t i) {
     continuity_[i] = c;
     xsphVelocity_[i] = params_.xsph * dv;
     if (params_.momentumForm == MomentumForm::TotalLagrangian) {
+        // L = Ḟ F⁻¹ with F, Ḟ from the reference weights at the mid-step positions (two sums
+        // in one pass, each in its own order).
         const auto ref = refList_.of(i);
         const std::size_t k0 = refList_.offsets()[i];
         Mat Fdot = Mat::Zero(), F = Mat::Zero();
@@ -309,44 +313,22 @@ void SolidSolver::driftRates(std::size_t i) {
     }
     switch (gradientChoice) {
     case VelocityGradient::Sfdi:
+        // SFDI gradient (Z19 (19), NUMERICS §3) at the mid-step configuration.
         gradient_[i] = sfdi_.gradient(i, x, v, nb, kernel_);
         break;
     case VelocityGradient::Kernel:
         gradient_[i] = B;
         break;
     case VelocityGradient::KernelCorrected: {
+        // A_i = −Σ_j V_j r_ij ⊗ r_ij (1/r dW/dr) is symmetric positive semi-definite
+        // (∇W ∥ r_ij), ≈ I in the interior; invert it with the pseudo-inverse rule of SFDI
+        // (an isolated particle gets L = 0).
         Mat Ainv;
         sfdi_.invert(A, Ainv);
         gradient_[i] = B * Ainv;
         break;
     }
     }
-}
-
-void SolidSolver::driftRatesPass() {
-    // One compiled loop per option, as for the momentum sum.
-    if (params_.momentumForm == MomentumForm::TotalLagrangian) {
-        driftRatesPass<true, VelocityGradient::Sfdi>(); // TL requires SFDI (validate())
-        return;
-    }
-    switch (params_.velocityGradient) {
-    case VelocityGradient::Sfdi:
-        driftRatesPass<false, VelocityGradient::Sfdi>();
-        break;
-    case VelocityGradient::Kernel:
-        driftRatesPass<false, VelocityGradient::Kernel>();
-        break;
-    case VelocityGradient::KernelCorrected:
-        driftRatesPass<false, VelocityGradient::KernelCorrected>();
-        break;
-    }
-}
-
-template <bool TotalLagrangian, VelocityGradient Gradient> void SolidSolver::driftRatesPass() {
-    const std::size_t n = p_.size();
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-        driftRates<TotalLagrangian, Gradient>(i);
 }
 
 void SolidSolver::advanceParticle(std::size_t i, Real dt) {
@@ -391,7 +373,9 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
             midPosition_[i] = p_.position[i] + halfDt * p_.velocity[i];
             volume_[i] = p_.mass[i] / p_.density[i];
         }
-        driftRatesPass();
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+            driftRates(i);
         std::size_t first = n;
 #pragma omp for schedule(static) nowait
         for (std::size_t i = 0; i < n; ++i) {

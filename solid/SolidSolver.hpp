@@ -112,11 +112,8 @@ class SolidSolver {
     /// The momentum-equation acceleration of particle i without gravity and F/m.
     template <MomentumForm Form, bool Artificial> Vec internalAcceleration(std::size_t i) const;
     void kickParticle(std::size_t i, Real halfDt, std::span<const Vec> externalForce);
-    /// driftRates for every particle (work-shared), one instantiation per option.
-    void driftRatesPass();
-    template <bool TotalLagrangian, VelocityGradient Gradient> void driftRatesPass();
     /// Velocity gradient, continuity sum and XSPH velocity of particle i at the mid-step state.
-    template <bool TotalLagrangian, VelocityGradient Gradient> void driftRates(std::size_t i);
+    void driftRates(std::size_t i);
     /// Stress, density and position update of particle i from its drift rates.
     void advanceParticle(std::size_t i, Real dt);
     /// Threads for this particle count (1 below the parallel threshold).
