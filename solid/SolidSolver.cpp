@@ -148,6 +148,7 @@ Vec SolidSolver::internalAcceleration(std::size_t i) const {
     const Real h = kernel_.h();
     const Real eta2 = 0.01 * h * h;
     const Real alpha = params_.alpha, beta = params_.beta;
+    const Mat identity = Mat::Identity();
     // Momentum Z19 (17) / NUMERICS §3, over the full (both-directions) list, so each i is
     // written by one thread only:
     //   dv_i/dt = Σ_j m_j (σ_i/ρ_i² + σ_j/ρ_j² − Π_ij I + f_ij^n (R_i + R_j)) ∇_i W_ij.
@@ -172,7 +173,10 @@ Vec SolidSolver::internalAcceleration(std::size_t i) const {
             const Real mu = h * vr / (r2 + eta2);
             const Real rhoBar = 0.5 * (rhoi + p_.density[j]);
             const Real Pi = (-alpha * c_ * mu + beta * mu * mu) / rhoBar;
-            T.diagonal().array() -= Pi;
+            // T.diagonal() −= Π as one whole-matrix operation: Π ≥ +0 is finite, so Π I is
+            // +0 off the diagonal and x − (+0) = x there. Element writes to the diagonal made
+            // the vector reads of T below wait for the stores.
+            T.noalias() -= Pi * identity;
         }
         if constexpr (useArtificial)
             T += artStress_.pairFactor(kernel_.W(r)) * (artificial_[i] + artificial_[j]);
