@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -49,6 +50,7 @@ SolidSolver::SolidSolver(SolidParticles particles, const ElasticMaterial& materi
     artificial_.assign(n, Mat::Zero());
     midPosition_.assign(n, Vec::Zero());
     volume_.assign(n, 0.0);
+    laggedVelocity_.assign(n, Vec::Zero());
     xsphVelocity_.assign(n, Vec::Zero());
     continuity_.assign(n, 0.0);
     gradient_.assign(n, Mat::Zero());
@@ -153,13 +155,13 @@ Vec SolidSolver::internalAcceleration(std::size_t i) const {
     // written by one thread only:
     //   dv_i/dt = Σ_j m_j (σ_i/ρ_i² + σ_j/ρ_j² − Π_ij I + f_ij^n (R_i + R_j)) ∇_i W_ij.
     const Vec xi = p_.position[i];
-    const Vec vi = p_.velocity[i];
+    const Vec vi = laggedVelocity_[i];
     const Real rhoi = p_.density[i];
     Vec a = Vec::Zero();
     for (Index j : list_.of(i)) {
         const Vec rij = xi - p_.position[j];
         // Monaghan (1992) viscosity on approaching pairs only (NUMERICS §2).
-        const Real vr = (vi - p_.velocity[j]).dot(rij);
+        const Real vr = (vi - laggedVelocity_[j]).dot(rij);
         if (skipSeparating && !(vr < 0.0)) continue;
         const Real r2 = rij.squaredNorm();
         const Real r = std::sqrt(r2);
@@ -226,6 +228,8 @@ Vec SolidSolver::internalAcceleration(std::size_t i) const {
 
 void SolidSolver::computeAcceleration() {
     // Updated Lagrangian: neighbours are those of the current configuration, rebuilt every step.
+    // Each thread builds the lists of its own particles, which are all it reads until the
+    // barrier after the next loop.
     list_.buildSelf(p_.position, grid_, kernel_.support());
     const std::size_t n = p_.size();
 #pragma omp for schedule(static)
@@ -250,7 +254,7 @@ void SolidSolver::computeAcceleration() {
 
 template <MomentumForm Form, bool Artificial> void SolidSolver::accelerationPass() {
     const std::size_t n = p_.size();
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
     for (std::size_t i = 0; i < n; ++i)
         accInternal_[i] = internalAcceleration<Form, Artificial>(i);
 }
@@ -361,23 +365,30 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
     if (!ratesValid_) {
         for (std::size_t i = 0; i < n; ++i)
             if (p_.clamped[i]) p_.velocity[i].setZero();
+        laggedVelocity_.assign(p_.velocity.begin(), p_.velocity.end());
         grid_.build(p_.position, kernel_.support());
-        computeAcceleration(); // once, on one thread
-
+        computeAcceleration(); // on one thread, once
         ratesValid_ = true;
     }
     const Real halfDt = 0.5 * dt;
     badParticle_ = n;
-    // 1. kick, 2. drift (rates at the mid-step state, then the update), check.
+    gridError_ = nullptr;
+    // One parallel region per step. Its loops are all schedule(static) over the n particles,
+    // so a thread gets the same particles in each; where a loop reads only what its own
+    // particles' earlier loops wrote, it follows without a barrier (nowait).
 #pragma omp parallel num_threads(team)
     {
+        // 1. Kick; the mid-step positions and the volumes the drift reads.
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             kickParticle(i, halfDt, externalForce);
             midPosition_[i] = p_.position[i] + halfDt * p_.velocity[i];
             volume_[i] = p_.mass[i] / p_.density[i];
+            laggedVelocity_[i] = p_.velocity[i];
         }
-#pragma omp for schedule(static)
+        // 2. Drift: rates at the mid-step state, then the update (which writes nothing the
+        // rates of other particles read: they read the mid-step positions and the volumes).
+#pragma omp for schedule(static) nowait
         for (std::size_t i = 0; i < n; ++i)
             driftRates(i);
         std::size_t first = n;
@@ -387,23 +398,35 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
             if (first == n && !particleOk(i)) first = i;
         }
         reportBad(first);
-    }
-    time_ += dt;
-    ++steps_;
-    throwIfBad(); // before the neighbour search sees a bad position
-    // 3. rebuild and a^{n+1}, 4. kick, check. The grid is one O(n) counting sort, on one thread.
-    grid_.build(p_.position, kernel_.support());
-#pragma omp parallel num_threads(team)
-    {
-        computeAcceleration();
-        std::size_t first = n;
-#pragma omp for schedule(static) nowait
-        for (std::size_t i = 0; i < n; ++i) {
-            kickParticle(i, halfDt, externalForce);
-            if (first == n && !particleOk(i)) first = i;
+#pragma omp barrier
+#pragma omp single
+        {
+            time_ += dt;
+            ++steps_;
+            // The check comes before the neighbour search sees a bad position; the grid is one
+            // O(n) counting sort, and throws for a runaway particle (rethrown after the region).
+            if (badParticle_ == n) {
+                try {
+                    grid_.build(p_.position, kernel_.support());
+                } catch (...) {
+                    gridError_ = std::current_exception();
+                }
+            }
         }
-        reportBad(first);
+        if (badParticle_ == n && !gridError_) {
+            // 3. Rebuild and a^{n+1} (which reads laggedVelocity_, so that the kick may
+            // change the velocities while other threads still sum), 4. kick, check.
+            computeAcceleration();
+            first = n;
+#pragma omp for schedule(static) nowait
+            for (std::size_t i = 0; i < n; ++i) {
+                kickParticle(i, halfDt, externalForce);
+                if (first == n && !particleOk(i)) first = i;
+            }
+            reportBad(first);
+        }
     }
+    if (badParticle_ == n && gridError_) std::rethrow_exception(gridError_);
     throwIfBad();
 }
 

@@ -19,6 +19,7 @@
 #include "solid/SolidParticles.hpp"
 #include "solid/TeamPairList.hpp"
 
+#include <exception>
 #include <span>
 
 namespace floe {
@@ -40,8 +41,7 @@ namespace floe {
 /// a^{n+1} is kept for the first kick of the next step, so each step costs one gradient pass and
 /// one momentum pass.
 ///
-/// Threads: a step is two parallel regions (kick, drift and check; neighbour rebuild, rates,
-/// kick and check) whose loops share the particles out by index. Every particle's arithmetic
+/// Threads: a step is one parallel region whose loops share the particles out by index. Every particle's arithmetic
 /// is the same whoever computes it, and every sum runs over a list in a fixed order, so the
 /// results are bit-for-bit the same for any thread count.
 class SolidSolver {
@@ -134,7 +134,8 @@ class SolidSolver {
     bool ratesValid_ = false;
     Real time_ = 0.0;
     long long steps_ = 0;
-    std::size_t badParticle_ = 0; ///< first particle failing the check, or size()
+    std::size_t badParticle_ = 0;    ///< first particle failing the check, or size()
+    std::exception_ptr gridError_; ///< thrown by the grid inside the step's parallel region
 
     // Work buffers, sized once: no allocation per step.
     Field<Vec> accInternal_;    ///< momentum-equation acceleration without gravity and F/m
@@ -142,6 +143,7 @@ class SolidSolver {
     Field<Mat> artificial_;     ///< R_i
     Field<Vec> midPosition_;    ///< x^n + ½Δt v^{n+½}
     Field<Real> volume_;        ///< m_i/ρ_i at the start of the drift
+    Field<Vec> laggedVelocity_; ///< the velocities a^{n+1} is evaluated with (v^{n+½})
     Field<Vec> xsphVelocity_;   ///< ε̄ Σ V_j (v_j − v_i) W_ij
     Field<Real> continuity_;    ///< c_i = Σ V_j v_ij·∇_i W_ij
     Field<Mat> gradient_;       ///< L_i

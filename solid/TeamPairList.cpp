@@ -2,49 +2,47 @@
 
 #include <omp.h>
 
-#include <cstring>
-
 namespace floe {
 
 void TeamPairList::prepare(int threads, std::size_t points) {
     if (static_cast<int>(threadPairs_.size()) < threads)
         threadPairs_.resize(static_cast<std::size_t>(threads));
-    offsets_.resize(points + 1);
-    offsets_[0] = 0;
+    start_.resize(points);
+    lists_.resize(points);
 }
 
 void TeamPairList::buildSelf(std::span<const Vec> points, const CellGrid& grid, Real radius) {
     const std::size_t n = points.size();
     const Real r2max = radius * radius;
-    // Each thread takes one contiguous block of points, appends their pairs to its own buffer
-    // and stores the per-point counts in offsets_[i + 1]; a prefix sum and one copy per thread
-    // then give the CSR arrays (the scheme of NeighbourList::buildSelf).
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    const auto nth = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t begin = n * t / nth, end = n * (t + 1) / nth;
-    Field<Index>& buf = threadPairs_[t].pairs;
+    Field<Index>& buf = threadPairs_[static_cast<std::size_t>(omp_get_thread_num())].pairs;
     buf.clear();
-    for (std::size_t i = begin; i < end; ++i) {
+    // schedule(static) gives each thread one contiguous block [first, last).
+    std::size_t first = n, last = n;
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = 0; i < n; ++i) {
+        if (first == n) first = i;
+        last = i + 1;
         const Vec xi = points[i];
-        const std::size_t before = buf.size();
+        start_[i] = buf.size();
         // Candidates come in cell order, and in index order within a cell: each list is in
         // the order NeighbourList gives it.
         grid.forEachCandidate(xi, [&](Index j) {
             if ((xi - points[j]).squaredNorm() < r2max && static_cast<std::size_t>(j) != i)
                 buf.push_back(j);
         });
-        offsets_[i + 1] = buf.size() - before;
     }
-#pragma omp barrier
-#pragma omp single
-    {
-        for (std::size_t i = 0; i < n; ++i)
-            offsets_[i + 1] += offsets_[i];
-        neighbours_.resize(offsets_[n]);
+    // The buffer has stopped growing: the lists can point into it.
+    for (std::size_t i = first; i < last; ++i) {
+        const std::size_t end = i + 1 < last ? start_[i + 1] : buf.size();
+        lists_[i] = std::span<const Index>(buf.data() + start_[i], end - start_[i]);
     }
-    if (!buf.empty())
-        std::memcpy(neighbours_.data() + offsets_[begin], buf.data(), buf.size() * sizeof(Index));
-#pragma omp barrier
+}
+
+std::size_t TeamPairList::pairCount() const {
+    std::size_t count = 0;
+    for (const auto& list : lists_)
+        count += list.size();
+    return count;
 }
 
 } // namespace floe

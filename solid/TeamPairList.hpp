@@ -2,10 +2,13 @@
 /// \file TeamPairList.hpp
 /// The solid's neighbour list, built by the threads of the caller's OpenMP parallel region.
 /// Same lists, in the same order, as core NeighbourList::buildSelf on the same grid (so every
-/// sum over them is unchanged); what differs is who builds them: NeighbourList opens its own
-/// parallel region and builds on one thread below 2048 points, which at the solid's few hundred
-/// to few thousand particles made the rebuild the serial part of every step. Here the build is
-/// one more work-sharing phase of the solver's step, whatever the particle count.
+/// sum over them is unchanged); what differs is who builds them and where they live.
+/// NeighbourList opens its own parallel region, builds on one thread below 2048 points and
+/// gathers the lists into one array behind barriers. Here each thread builds the lists of the
+/// points it gets in a schedule(static) loop over all points and keeps them in its own buffer:
+/// the solver's later schedule(static) loops over the same points, in the same parallel
+/// region, give each thread the same points (OpenMP guarantees it), so each thread reads only
+/// the lists it built, and the build needs no barrier at all.
 
 #include "core/CellGrid.hpp"
 #include "core/Types.hpp"
@@ -23,17 +26,15 @@ class TeamPairList {
 
     /// Pairs within `radius` among `points` (i ≠ j), as NeighbourList::buildSelf. `grid` must
     /// have been built on `points` with a cell size ≥ radius. Every thread of the enclosing
-    /// parallel region must call it (or one thread outside any region); it ends with a barrier,
-    /// so the list is complete for all threads on return.
+    /// parallel region calls it (or one thread outside any region); it ends without a barrier:
+    /// on return a thread may read the lists of the points a schedule(static) loop over all
+    /// points gives it, and after the next barrier every list.
     void buildSelf(std::span<const Vec> points, const CellGrid& grid, Real radius);
 
-    std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
-    std::size_t pairCount() const { return offsets_.empty() ? 0 : offsets_.back(); }
-    std::span<const Index> of(std::size_t i) const {
-        return {neighbours_.data() + offsets_[i], neighbours_.data() + offsets_[i + 1]};
-    }
-    const Field<std::size_t>& offsets() const { return offsets_; }
-    const Field<Index>& neighbours() const { return neighbours_; }
+    std::size_t size() const { return lists_.size(); }
+    std::span<const Index> of(std::size_t i) const { return lists_[i]; }
+    /// Number of (i, j) entries, for diagnostics (sums the list lengths).
+    std::size_t pairCount() const;
 
   private:
     // One cache line each: the threads grow their buffers at the same time, and vector headers
@@ -42,9 +43,9 @@ class TeamPairList {
         Field<Index> pairs;
     };
 
-    Field<std::size_t> offsets_;
-    Field<Index> neighbours_;
     std::vector<ThreadPairs> threadPairs_; ///< kept between builds: no allocation once grown
+    Field<std::size_t> start_;            ///< where each list starts in its thread's buffer
+    Field<std::span<const Index>> lists_;
 };
 
 } // namespace floe

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 #include <string>
@@ -147,7 +148,11 @@ TEST(TeamPairList, GivesNeighbourListsListsOnOneThreadAndOnATeam) {
         list.prepare(threads, points.size());
 #pragma omp parallel num_threads(threads)
         list.buildSelf(points, grid, radius);
-        EXPECT_EQ(list.offsets(), reference.offsets()) << threads << " threads";
-        EXPECT_EQ(list.neighbours(), reference.neighbours()) << threads << " threads";
+        ASSERT_EQ(list.size(), reference.size());
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto a = list.of(i), b = reference.of(i);
+            ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end()))
+                << "point " << i << ", " << threads << " threads";
+        }
     }
 }
