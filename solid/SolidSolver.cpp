@@ -118,6 +118,15 @@ Mat SolidSolver::deformationGradient(std::size_t i, std::span<const Vec> x) cons
     return F;
 }
 
+bool SolidSolver::plainVelocityAndVolume(const Vec& v, Real volume) {
+    // Far from overflow: |V_j W_ij (v_j − v_i)| stays below about 1e225 for any kernel with
+    // h > 1e-10 m, so no sum of such terms overflows.
+    constexpr Real big = 1.0e100;
+    for (int d = 0; d < kDim; ++d)
+        if (!(std::abs(v[d]) < big) || (v[d] == 0.0 && std::signbit(v[d]))) return false;
+    return volume < big;
+}
+
 int SolidSolver::teamSize() const { return p_.size() >= kParallelMin ? omp_get_max_threads() : 1; }
 
 void SolidSolver::prepareParticle(std::size_t i) {
@@ -272,7 +281,7 @@ void SolidSolver::kickParticle(std::size_t i, Real halfDt, std::span<const Vec> 
     p_.velocity[i] += halfDt * a;
 }
 
-void SolidSolver::driftRates(std::size_t i) {
+template <bool Xsph> void SolidSolver::driftRates(std::size_t i) {
     const std::span<const Vec> x = midPosition_;
     const std::span<const Vec> v = p_.velocity;
     const VelocityGradient gradientChoice = params_.velocityGradient;
@@ -296,7 +305,7 @@ void SolidSolver::driftRates(std::size_t i) {
         const Vec vij = vi - v[j];
         const Vec gradW = kernel_.gradW(rij, r);
         c += Vj * vij.dot(gradW);
-        dv.noalias() -= (Vj * kernel_.W(r)) * vij;
+        if constexpr (Xsph) dv.noalias() -= (Vj * kernel_.W(r)) * vij;
         if (gradientChoice != VelocityGradient::Sfdi) {
             B.noalias() -= Vj * vij * gradW.transpose();
             A.noalias() -= Vj * rij * gradW.transpose();
@@ -373,24 +382,41 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
     const Real halfDt = 0.5 * dt;
     badParticle_ = n;
     gridError_ = nullptr;
+    plainState_ = true;
     // One parallel region per step. Its loops are all schedule(static) over the n particles,
     // so a thread gets the same particles in each; where a loop reads only what its own
     // particles' earlier loops wrote, it follows without a barrier (nowait).
 #pragma omp parallel num_threads(team)
     {
         // 1. Kick; the mid-step positions and the volumes the drift reads.
-#pragma omp for schedule(static)
+        bool plain = true;
+#pragma omp for schedule(static) nowait
         for (std::size_t i = 0; i < n; ++i) {
             kickParticle(i, halfDt, externalForce);
             midPosition_[i] = p_.position[i] + halfDt * p_.velocity[i];
             volume_[i] = p_.mass[i] / p_.density[i];
             laggedVelocity_[i] = p_.velocity[i];
+            plain = plain && plainVelocityAndVolume(p_.velocity[i], volume_[i]);
         }
+        if (!plain) {
+#pragma omp atomic write
+            plainState_ = false;
+        }
+#pragma omp barrier
         // 2. Drift: rates at the mid-step state, then the update (which writes nothing the
         // rates of other particles read: they read the mid-step positions and the volumes).
+        // Without XSPH (ε̄ = 0) the XSPH sum only multiplies 0; it is skipped when that cannot
+        // show: in a plain state the sum is finite, so 0 × sum = ±0, and v + (±0) = v for a
+        // velocity component that is not −0.
+        if (params_.xsph > 0.0 || !plainState_) {
 #pragma omp for schedule(static) nowait
-        for (std::size_t i = 0; i < n; ++i)
-            driftRates(i);
+            for (std::size_t i = 0; i < n; ++i)
+                driftRates<true>(i);
+        } else {
+#pragma omp for schedule(static) nowait
+            for (std::size_t i = 0; i < n; ++i)
+                driftRates<false>(i);
+        }
         std::size_t first = n;
 #pragma omp for schedule(static) nowait
         for (std::size_t i = 0; i < n; ++i) {

@@ -113,9 +113,12 @@ class SolidSolver {
     template <MomentumForm Form, bool Artificial> Vec internalAcceleration(std::size_t i) const;
     void kickParticle(std::size_t i, Real halfDt, std::span<const Vec> externalForce);
     /// Velocity gradient, continuity sum and XSPH velocity of particle i at the mid-step state.
-    void driftRates(std::size_t i);
+    template <bool Xsph> void driftRates(std::size_t i);
     /// Stress, density and position update of particle i from its drift rates.
     void advanceParticle(std::size_t i, Real dt);
+    /// Every velocity component finite, below 1e100 in magnitude and not −0, and the volume
+    /// below 1e100: the drift may then skip the XSPH sum when ε̄ = 0 (see step()).
+    static bool plainVelocityAndVolume(const Vec& v, Real volume);
     /// Threads for this particle count (1 below the parallel threshold).
     int teamSize() const;
 
@@ -136,6 +139,7 @@ class SolidSolver {
     long long steps_ = 0;
     std::size_t badParticle_ = 0;    ///< first particle failing the check, or size()
     std::exception_ptr gridError_; ///< thrown by the grid inside the step's parallel region
+    bool plainState_ = true;       ///< every particle plainVelocityAndVolume() after the kick
 
     // Work buffers, sized once: no allocation per step.
     Field<Vec> accInternal_;    ///< momentum-equation acceleration without gravity and F/m
