@@ -13,9 +13,12 @@
 namespace floe {
 
 namespace {
-// Below this many particles a step runs on one thread: starting the team and its barriers cost
-// more than the work, and far more when the cores are shared with other jobs.
-constexpr std::size_t kParallelMin = 256;
+// Below this many particles a step runs on one thread. A step has one parallel region with
+// four barriers; a barrier costs about a microsecond while the threads spin, but tens when they
+// sleep (OMP_WAIT_POLICY=PASSIVE, or cores shared with other jobs), against roughly 0.4 µs of
+// work per particle and step on one thread: below about 500 particles a second thread cannot
+// win back what its barriers cost.
+constexpr std::size_t kParallelMin = 512;
 
 Real chooseSoundSpeed(const ElasticMaterial& m, SoundSpeed choice) {
     return choice == SoundSpeed::PWave ? m.pWaveSpeed() : m.bulkSoundSpeed();
