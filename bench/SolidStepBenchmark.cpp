@@ -8,7 +8,8 @@
 /// over its top 6 mm, gravity and a hydrostatic load on one face as the coupling would apply)
 /// with 3, 8 and 11 particles through the thickness (153, 1088 and 2057 particles; 8 is the
 /// gate of the water 1.25 mm run), on 1 and 2 threads set inside the benchmark. Reports
-/// solid particle-steps per second (items_per_second). Run:
+/// solid particle-steps per second of wall time (items_per_second) and the process CPU time per
+/// step. Run:
 ///   build/release/bench/bench_solid_step --benchmark_filter=solidGateStep
 ///     --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 
@@ -106,6 +107,7 @@ BENCHMARK(solidGateStep)
     ->ArgNames({"layers", "threads"})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0)
+    ->MeasureProcessCPUTime() // the CPU column: both threads' CPU time, which load inflates less
     ->UseRealTime();
 
 // 8, 16 and 32 particles through the thickness: 832, 3328 and 13 312 particles.
