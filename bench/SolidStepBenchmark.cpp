@@ -7,9 +7,10 @@
 /// solidGateStep: the elastic gate's plate (cases/elastic_gate: 5 mm x 85 mm rubber, clamped
 /// over its top 6 mm, gravity and a hydrostatic load on one face as the coupling would apply)
 /// with 3, 8 and 11 particles through the thickness (153, 1088 and 2057 particles; 8 is the
-/// gate of the water 1.25 mm run), on 1 and 2 threads set inside the benchmark. Reports
-/// solid particle-steps per second of wall time (items_per_second) and the process CPU time per
-/// step. Run:
+/// gate of the water 1.25 mm run), on 1 and 2 threads set inside the benchmark, with the team
+/// forced (ThreadPolicy::Team); solidGateStepAdaptive runs the default policy on 2 threads
+/// (team_steps: the fraction of steps it ran on the team). Reports solid particle-steps per
+/// second of wall time (items_per_second) and the process CPU time per step. Run:
 ///   build/release/bench/bench_solid_step --benchmark_filter=solidGateStep
 ///     --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 
@@ -60,7 +61,7 @@ void solidStep(benchmark::State& state) {
         static_cast<double>(solver.neighbours().pairCount()) / np;
 }
 
-void solidGateStep(benchmark::State& state) {
+void gateStep(benchmark::State& state, SolidSolver::ThreadPolicy policy) {
     const long layers = state.range(0);
     const int threadsBefore = omp_get_max_threads();
     omp_set_num_threads(static_cast<int>(state.range(1)));
@@ -85,22 +86,40 @@ void solidGateStep(benchmark::State& state) {
     parameters.alpha = 0.1;
     parameters.gravity[kUp] = -g;
     SolidSolver solver(std::move(particles), material, dx, parameters);
+    solver.setThreadPolicy(policy);
     const Real dt = solver.stableTimeStep();
     for (int k = 0; k < 20; ++k)
         solver.step(dt, load);
-    long steps = 0;
+    long steps = 0, teamSteps = 0;
     for (auto _ : state) {
         solver.step(dt, load);
         ++steps;
+        if (solver.lastTeamSize() > 1) ++teamSteps;
     }
     const auto np = static_cast<double>(solver.particles().size());
     state.SetItemsProcessed(static_cast<long>(np) * steps);
     state.counters["particles"] = np;
     state.counters["threads"] = static_cast<double>(state.range(1));
+    state.counters["team_steps"] = static_cast<double>(teamSteps) / static_cast<double>(steps);
     omp_set_num_threads(threadsBefore); // the other benchmarks take theirs from OMP_NUM_THREADS
 }
 
+// The team whenever there are enough particles: what one and two threads cost.
+void solidGateStep(benchmark::State& state) { gateStep(state, SolidSolver::ThreadPolicy::Team); }
+// The default policy, which runs on one thread while the team is slower (a busy machine).
+void solidGateStepAdaptive(benchmark::State& state) {
+    gateStep(state, SolidSolver::ThreadPolicy::Adaptive);
+}
+
 } // namespace
+
+BENCHMARK(solidGateStepAdaptive)
+    ->ArgsProduct({{8, 11}, {2}})
+    ->ArgNames({"layers", "threads"})
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 BENCHMARK(solidGateStep)
     ->ArgsProduct({{3, 8, 11}, {1, 2}})

@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -130,7 +131,31 @@ bool SolidSolver::plainVelocityAndVolume(const Vec& v, Real volume) {
     return volume < big;
 }
 
-int SolidSolver::teamSize() const { return p_.size() >= kParallelMin ? omp_get_max_threads() : 1; }
+int SolidSolver::chooseTeam() {
+    const int team = omp_get_max_threads();
+    if (p_.size() < kParallelMin || team == 1 || threadPolicy_ == ThreadPolicy::One) return 1;
+    if (threadPolicy_ == ThreadPolicy::Team) return team;
+    if (secondsPerStep_[1] < 0.0) return team;
+    if (secondsPerStep_[0] < 0.0) return 1;
+    const bool teamFaster = secondsPerStep_[1] < secondsPerStep_[0];
+    probing_ = steps_ >= nextProbe_;
+    return teamFaster != probing_ ? team : 1;
+}
+
+void SolidSolver::timeStep(int team, double seconds) {
+    if (threadPolicy_ != ThreadPolicy::Adaptive || p_.size() < kParallelMin) return;
+    // A probe replaces its option's figure (which is old by then); steps in use smooth theirs.
+    double& s = secondsPerStep_[team > 1 ? 1 : 0];
+    s = s < 0.0 || probing_ ? seconds : 0.75 * s + 0.25 * seconds;
+    if (!probing_) return;
+    // A probe that still loses waits twice as long for the next one (up to 8192 steps, so
+    // that a team that is far slower costs little); one that wins starts the count afresh.
+    const bool probeWon = team > 1 ? secondsPerStep_[1] < secondsPerStep_[0]
+                                   : secondsPerStep_[0] <= secondsPerStep_[1];
+    probeInterval_ = probeWon ? 64 : std::min<long long>(2 * probeInterval_, 8192);
+    nextProbe_ = steps_ + probeInterval_;
+    probing_ = false;
+}
 
 void SolidSolver::prepareParticle(std::size_t i) {
     const Real rho = p_.density[i];
@@ -372,8 +397,11 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
                          std::to_string(externalForce.size()) + " entries for " +
                          std::to_string(p_.size()) + " particles");
     const std::size_t n = p_.size();
-    const int team = teamSize();
+    const int team = chooseTeam();
+    lastTeam_ = team;
     list_.prepare(team, n);
+    const double start = omp_get_wtime();
+    const bool timed = ratesValid_; // not the step that also makes the first evaluation
     if (!ratesValid_) {
         for (std::size_t i = 0; i < n; ++i)
             if (p_.clamped[i]) p_.velocity[i].setZero();
@@ -457,6 +485,7 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
     }
     if (badParticle_ == n && gridError_) std::rethrow_exception(gridError_);
     throwIfBad();
+    if (timed) timeStep(team, omp_get_wtime() - start);
 }
 
 bool SolidSolver::particleOk(std::size_t i) const {

@@ -70,6 +70,23 @@ class SolidSolver {
     /// The neighbour list at the current positions (valid after the first step).
     const TeamPairList& neighbours() const { return list_; }
 
+    /// How step() chooses its threads. The results are bit-for-bit the same whatever it
+    /// chooses; only the speed differs.
+    enum class ThreadPolicy {
+        /// The default: from 512 particles, the team of omp_get_max_threads() or one thread,
+        /// whichever has been stepping faster (both timed, the slower one re-timed now and
+        /// then): on cores shared with other jobs a team waits at every barrier for a thread
+        /// that is not running, and can be many times slower than one thread.
+        Adaptive,
+        /// From 512 particles always the team (to measure it); fewer run on one thread.
+        Team,
+        /// Always one thread.
+        One,
+    };
+    void setThreadPolicy(ThreadPolicy policy) { threadPolicy_ = policy; }
+    /// Threads the last step ran on.
+    int lastTeamSize() const { return lastTeam_; }
+
     /// Simulated time (sum of the steps taken) and step count.
     Real time() const { return time_; }
     long long steps() const { return steps_; }
@@ -119,8 +136,10 @@ class SolidSolver {
     /// Every velocity component finite, below 1e100 in magnitude and not −0, and the volume
     /// below 1e100: the drift may then skip the XSPH sum when ε̄ = 0 (see step()).
     static bool plainVelocityAndVolume(const Vec& v, Real volume);
-    /// Threads for this particle count (1 below the parallel threshold).
-    int teamSize() const;
+    /// Threads for the next step under threadPolicy_ (1 below the parallel threshold).
+    int chooseTeam();
+    /// ThreadPolicy::Adaptive: note how long a step on `team` threads took.
+    void timeStep(int team, double seconds);
 
     SolidParticles p_;
     ElasticMaterial material_;
@@ -138,6 +157,15 @@ class SolidSolver {
     Real time_ = 0.0;
     long long steps_ = 0;
     std::size_t badParticle_ = 0;    ///< first particle failing the check, or size()
+    ThreadPolicy threadPolicy_ = ThreadPolicy::Adaptive;
+    int lastTeam_ = 1;
+    /// Adaptive: smoothed wall seconds per step on one thread [0] and on the team [1] (< 0:
+    /// not timed yet); the step at which the option not in use is timed again, and the
+    /// interval to the next such probe (doubled while the probes lose).
+    double secondsPerStep_[2] = {-1.0, -1.0};
+    long long nextProbe_ = 64;
+    long long probeInterval_ = 64;
+    bool probing_ = false;
     std::exception_ptr gridError_; ///< thrown by the grid inside the step's parallel region
     bool plainState_ = true;       ///< every particle plainVelocityAndVolume() after the kick
 

@@ -45,19 +45,26 @@ SolidSolver gatePlate(const SolidParameters& parameters) {
     return SolidSolver(std::move(particles), material, dx, parameters);
 }
 
-// Run `steps` steps on `threads` threads with gravity and an external force on every particle.
-SolidParticles run(const SolidParameters& parameters, int threads, int steps) {
+// Run `steps` steps on `threads` threads with gravity and an external force on every particle
+// (ThreadPolicy::Team, so that a busy machine does not make the solver fall back to one thread).
+SolidParticles run(const SolidParameters& parameters, int threads, int steps,
+                   SolidSolver::ThreadPolicy policy = SolidSolver::ThreadPolicy::Team) {
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
     SolidSolver solver = gatePlate(parameters);
+    solver.setThreadPolicy(policy);
     Field<Vec> force(solver.particles().size(), Vec::Zero());
     for (std::size_t i = 0; i < force.size(); ++i) {
         force[i][0] = 1.0e-3 * static_cast<Real>(i % 7);
         force[i][kUp] = -2.0e-3 * static_cast<Real>(i % 5);
     }
     const Real dt = solver.stableTimeStep();
-    for (int k = 0; k < steps; ++k)
+    for (int k = 0; k < steps; ++k) {
         solver.step(dt, force);
+        if (policy == SolidSolver::ThreadPolicy::Team) {
+            EXPECT_EQ(solver.lastTeamSize(), threads);
+        }
+    }
     omp_set_num_threads(before);
     return solver.particles();
 }
@@ -101,6 +108,9 @@ TEST(SolidSolverThreads, TotalLagrangianIsBitIdenticalOnOneAndTwoThreads) {
     plain.alpha = 0.1;
     plain.gravity[kUp] = -9.81;
     expectBitIdentical(run(plain, 1, 50), run(plain, 2, 50));
+    // The default policy switches between one thread and the team as they time: the same bits.
+    expectBitIdentical(run(plain, 1, 200),
+                       run(plain, 2, 200, SolidSolver::ThreadPolicy::Adaptive));
 }
 
 TEST(SolidSolverThreads, UpdatedLagrangianFormsAreBitIdenticalOnOneAndTwoThreads) {
@@ -120,6 +130,7 @@ TEST(SolidSolverThreads, EnergiesDoNotDependOnTheThreadCount) {
         const int before = omp_get_max_threads();
         omp_set_num_threads(t);
         SolidSolver s = gatePlate(p);
+        s.setThreadPolicy(SolidSolver::ThreadPolicy::Team);
         for (int k = 0; k < 20; ++k)
             s.step(s.stableTimeStep());
         e[t - 1][0] = s.kineticEnergy();
