@@ -105,7 +105,9 @@ void gateStep(benchmark::State& state, SolidSolver::ThreadPolicy policy) {
 }
 
 // The team whenever there are enough particles: what one and two threads cost.
-void solidGateStep(benchmark::State& state) { gateStep(state, SolidSolver::ThreadPolicy::Team); }
+void solidGateStep(benchmark::State& state) {
+    gateStep(state, SolidSolver::ThreadPolicy::Team);
+}
 // The default policy, which runs on one thread while the team is slower (a busy machine).
 void solidGateStepAdaptive(benchmark::State& state) {
     gateStep(state, SolidSolver::ThreadPolicy::Adaptive);

@@ -118,7 +118,8 @@ Mat SolidSolver::deformationGradient(std::size_t i, std::span<const Vec> x) cons
     const std::size_t k0 = refList_.offsets()[i];
     Mat F = Mat::Zero();
     for (std::size_t k = 0; k < ref.size(); ++k)
-        F.noalias() += (x[static_cast<std::size_t>(ref[k])] - x[i]) * refWeight_[k0 + k].transpose();
+        F.noalias() +=
+            (x[static_cast<std::size_t>(ref[k])] - x[i]) * refWeight_[k0 + k].transpose();
     return F;
 }
 
@@ -160,7 +161,8 @@ void SolidSolver::timeStep(int team, double seconds) {
 void SolidSolver::prepareParticle(std::size_t i) {
     const Real rho = p_.density[i];
     if (params_.momentumForm == MomentumForm::Z19) stressOverRho2_[i] = p_.stress[i] / (rho * rho);
-    if (params_.artificialStressEpsilon > 0.0) artificial_[i] = artStress_.tensor(p_.stress[i], rho);
+    if (params_.artificialStressEpsilon > 0.0)
+        artificial_[i] = artStress_.tensor(p_.stress[i], rho);
     if (params_.momentumForm == MomentumForm::SfdiAdjoint)
         sfdi_.invert(SfdiGradient::momentMatrix(i, p_.position, list_.of(i), kernel_),
                      momentInverse_[i]);
@@ -491,13 +493,14 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
 bool SolidSolver::particleOk(std::size_t i) const {
     const Real rho0 = material_.referenceDensity();
     const Real lo = params_.densityMin * rho0, hi = params_.densityMax * rho0;
-    return p_.position[i].allFinite() && p_.velocity[i].allFinite() &&
-           p_.stress[i].allFinite() && std::isfinite(p_.stressZZ[i]) && p_.density[i] >= lo &&
+    return p_.position[i].allFinite() && p_.velocity[i].allFinite() && p_.stress[i].allFinite() &&
+           std::isfinite(p_.stressZZ[i]) && p_.density[i] >= lo &&
            p_.density[i] <= hi; // false for NaN too
 }
 
 void SolidSolver::reportBad(std::size_t first) {
     // The first index over all threads: the same particle whoever found it.
+    if (first >= p_.size()) return; // this thread found none: nothing to fold in
 #pragma omp critical(floe_solid_check)
     if (first < badParticle_) badParticle_ = first;
 }

@@ -41,9 +41,10 @@ namespace floe {
 /// a^{n+1} is kept for the first kick of the next step, so each step costs one gradient pass and
 /// one momentum pass.
 ///
-/// Threads: a step is one parallel region whose loops share the particles out by index. Every particle's arithmetic
-/// is the same whoever computes it, and every sum runs over a list in a fixed order, so the
-/// results are bit-for-bit the same for any thread count.
+/// Threads: a step is one parallel region whose loops share the particles out by index. Every
+/// particle's arithmetic is the same whoever computes it, and every sum runs over a list in a
+/// fixed order, so the results are bit-for-bit the same for any thread count (and any
+/// ThreadPolicy).
 class SolidSolver {
   public:
     /// `spacing` is the initial particle spacing Δx_s (h_s = kappa Δx_s; Δd of the artificial
@@ -156,7 +157,7 @@ class SolidSolver {
     bool ratesValid_ = false;
     Real time_ = 0.0;
     long long steps_ = 0;
-    std::size_t badParticle_ = 0;    ///< first particle failing the check, or size()
+    std::size_t badParticle_ = 0; ///< first particle failing the check, or size()
     ThreadPolicy threadPolicy_ = ThreadPolicy::Adaptive;
     int lastTeam_ = 1;
     /// Adaptive: smoothed wall seconds per step on one thread [0] and on the team [1] (< 0:
@@ -183,15 +184,15 @@ class SolidSolver {
 
     // MomentumForm::TotalLagrangian: the reference configuration, fixed at construction, and
     // what follows from it alone (computed once instead of every step).
-    Field<Vec> refPosition_; ///< X_i
-    Field<Real> refVolume_;  ///< V⁰_i
-    NeighbourList refList_;  ///< neighbours of X_i within the kernel support
-    Field<Vec> refWeight_;   ///< g⁰_ij for the k-th pair (i, j) of refList_
-    Field<Vec> refWeightBack_; ///< g⁰_ji for the same pair
-    Field<Vec> refSeparation_; ///< X_j − X_i (hourglass control only)
+    Field<Vec> refPosition_;      ///< X_i
+    Field<Real> refVolume_;       ///< V⁰_i
+    NeighbourList refList_;       ///< neighbours of X_i within the kernel support
+    Field<Vec> refWeight_;        ///< g⁰_ij for the k-th pair (i, j) of refList_
+    Field<Vec> refWeightBack_;    ///< g⁰_ji for the same pair
+    Field<Vec> refSeparation_;    ///< X_j − X_i (hourglass control only)
     Field<Real> hourglassWeight_; ///< V⁰_i V⁰_j W(|X_ij|) E/|X_ij|² (hourglass control only)
-    Field<Mat> stressPK1_;   ///< P_i = J_i σ_i F_i⁻ᵀ at the current positions
-    Field<Mat> deformation_; ///< F_i at the current positions (TotalLagrangian)
+    Field<Mat> stressPK1_;        ///< P_i = J_i σ_i F_i⁻ᵀ at the current positions
+    Field<Mat> deformation_;      ///< F_i at the current positions (TotalLagrangian)
     /// F_i at positions x from the reference weights.
     Mat deformationGradient(std::size_t i, std::span<const Vec> x) const;
     Vec referenceWeightVector(std::size_t i, Index j) const; ///< g⁰_ij

@@ -44,7 +44,7 @@ class TeamPairList {
     };
 
     std::vector<ThreadPairs> threadPairs_; ///< kept between builds: no allocation once grown
-    Field<std::size_t> start_;            ///< where each list starts in its thread's buffer
+    Field<std::size_t> start_;             ///< where each list starts in its thread's buffer
     Field<std::span<const Index>> lists_;
 };
 

@@ -73,9 +73,8 @@ SolidParticles run(const SolidParameters& parameters, int threads, int steps,
 std::vector<std::pair<std::string, std::string>> bytesOf(const SolidParticles& p) {
     std::vector<std::pair<std::string, std::string>> out;
     p.visitFields([&](std::string_view name, const auto& field) {
-        out.emplace_back(std::string(name),
-                         std::string(reinterpret_cast<const char*>(field.data()),
-                                     field.size() * sizeof(field[0])));
+        out.emplace_back(std::string(name), std::string(reinterpret_cast<const char*>(field.data()),
+                                                        field.size() * sizeof(field[0])));
     });
     return out;
 }
@@ -109,8 +108,7 @@ TEST(SolidSolverThreads, TotalLagrangianIsBitIdenticalOnOneAndTwoThreads) {
     plain.gravity[kUp] = -9.81;
     expectBitIdentical(run(plain, 1, 50), run(plain, 2, 50));
     // The default policy switches between one thread and the team as they time: the same bits.
-    expectBitIdentical(run(plain, 1, 200),
-                       run(plain, 2, 200, SolidSolver::ThreadPolicy::Adaptive));
+    expectBitIdentical(run(plain, 1, 200), run(plain, 2, 200, SolidSolver::ThreadPolicy::Adaptive));
 }
 
 TEST(SolidSolverThreads, UpdatedLagrangianFormsAreBitIdenticalOnOneAndTwoThreads) {
