@@ -17,7 +17,9 @@
 #include "solid/SfdiGradient.hpp"
 #include "solid/SolidParameters.hpp"
 #include "solid/SolidParticles.hpp"
+#include "solid/TeamPairList.hpp"
 
+#include <exception>
 #include <span>
 
 namespace floe {
@@ -38,6 +40,11 @@ namespace floe {
 /// and symplectic; the viscosity in a^{n+1} uses v^{n+½} (it is dissipative anyway).
 /// a^{n+1} is kept for the first kick of the next step, so each step costs one gradient pass and
 /// one momentum pass.
+///
+/// Threads: a step is one parallel region whose loops share the particles out by index. Every
+/// particle's arithmetic is the same whoever computes it, and every sum runs over a list in a
+/// fixed order, so the results are bit-for-bit the same for any thread count (and any
+/// ThreadPolicy).
 class SolidSolver {
   public:
     /// `spacing` is the initial particle spacing Δx_s (h_s = kappa Δx_s; Δd of the artificial
@@ -62,7 +69,24 @@ class SolidSolver {
     /// The sound speed chosen by parameters().soundSpeed.
     Real soundSpeed() const { return c_; }
     /// The neighbour list at the current positions (valid after the first step).
-    const NeighbourList& neighbours() const { return list_; }
+    const TeamPairList& neighbours() const { return list_; }
+
+    /// How step() chooses its threads. The results are bit-for-bit the same whatever it
+    /// chooses; only the speed differs.
+    enum class ThreadPolicy {
+        /// The default: from 512 particles, the team of omp_get_max_threads() or one thread,
+        /// whichever has been stepping faster (both timed, the slower one re-timed now and
+        /// then): on cores shared with other jobs a team waits at every barrier for a thread
+        /// that is not running, and can be many times slower than one thread.
+        Adaptive,
+        /// From 512 particles always the team (to measure it); fewer run on one thread.
+        Team,
+        /// Always one thread.
+        One,
+    };
+    void setThreadPolicy(ThreadPolicy policy) { threadPolicy_ = policy; }
+    /// Threads the last step ran on.
+    int lastTeamSize() const { return lastTeam_; }
 
     /// Simulated time (sum of the steps taken) and step count.
     Real time() const { return time_; }
@@ -86,11 +110,37 @@ class SolidSolver {
     Real gravityPotentialEnergy() const;
 
   private:
-    void rebuildNeighbours();
+    // The watchdog: a particle is bad if its position, velocity or stress is not finite or
+    // its density is outside [densityMin, densityMax] ρ0 (or NaN).
+    bool particleOk(std::size_t i) const;
+    /// Fold one thread's first bad index into badParticle_ (from a parallel region).
+    void reportBad(std::size_t first);
+    /// Throw the watchdog's NumericalError naming badParticle_, if it is a particle.
+    void throwIfBad() const;
+
+    /// The neighbour list at the current positions (grid_ built on them by the caller: the
+    /// grid throws for a runaway particle, which must not happen inside a parallel region),
+    /// then a^{n+1} into accInternal_. Work-shared: every thread of a parallel region calls
+    /// it, or one thread outside any.
     void computeAcceleration();
-    void kick(Real halfDt, std::span<const Vec> externalForce);
-    void drift(Real dt);
-    void checkState() const;
+    /// Per-particle inputs of the momentum sum: σ/ρ², R_i, M_i⁻¹ or F_i and P_i.
+    void prepareParticle(std::size_t i);
+    /// accInternal_ for every particle (work-shared), one instantiation per option.
+    template <MomentumForm Form, bool Artificial> void accelerationPass();
+    /// The momentum-equation acceleration of particle i without gravity and F/m.
+    template <MomentumForm Form, bool Artificial> Vec internalAcceleration(std::size_t i) const;
+    void kickParticle(std::size_t i, Real halfDt, std::span<const Vec> externalForce);
+    /// Velocity gradient, continuity sum and XSPH velocity of particle i at the mid-step state.
+    template <bool Xsph> void driftRates(std::size_t i);
+    /// Stress, density and position update of particle i from its drift rates.
+    void advanceParticle(std::size_t i, Real dt);
+    /// Every velocity component finite, below 1e100 in magnitude and not −0, and the volume
+    /// below 1e100: the drift may then skip the XSPH sum when ε̄ = 0 (see step()).
+    static bool plainVelocityAndVolume(const Vec& v, Real volume);
+    /// Threads for the next step under threadPolicy_ (1 below the parallel threshold).
+    int chooseTeam();
+    /// ThreadPolicy::Adaptive: note how long a step on `team` threads took.
+    void timeStep(int team, double seconds);
 
     SolidParticles p_;
     ElasticMaterial material_;
@@ -103,28 +153,47 @@ class SolidSolver {
     SfdiGradient sfdi_;
 
     CellGrid grid_;
-    NeighbourList list_;
+    TeamPairList list_;
     bool ratesValid_ = false;
     Real time_ = 0.0;
     long long steps_ = 0;
+    std::size_t badParticle_ = 0; ///< first particle failing the check, or size()
+    ThreadPolicy threadPolicy_ = ThreadPolicy::Adaptive;
+    int lastTeam_ = 1;
+    /// Adaptive: smoothed wall seconds per step on one thread [0] and on the team [1] (< 0:
+    /// not timed yet); the step at which the option not in use is timed again, and the
+    /// interval to the next such probe (doubled while the probes lose).
+    double secondsPerStep_[2] = {-1.0, -1.0};
+    long long nextProbe_ = 64;
+    long long probeInterval_ = 64;
+    bool probing_ = false;
+    std::exception_ptr gridError_; ///< thrown by the grid inside the step's parallel region
+    bool plainState_ = true;       ///< every particle plainVelocityAndVolume() after the kick
 
     // Work buffers, sized once: no allocation per step.
     Field<Vec> accInternal_;    ///< momentum-equation acceleration without gravity and F/m
-    Field<Mat> stressOverRho2_; ///< σ_i/ρ_i²
+    Field<Mat> stressOverRho2_; ///< σ_i/ρ_i² (Z19 form only)
     Field<Mat> artificial_;     ///< R_i
     Field<Vec> midPosition_;    ///< x^n + ½Δt v^{n+½}
+    Field<Real> volume_;        ///< m_i/ρ_i at the start of the drift
+    Field<Vec> laggedVelocity_; ///< the velocities a^{n+1} is evaluated with (v^{n+½})
     Field<Vec> xsphVelocity_;   ///< ε̄ Σ V_j (v_j − v_i) W_ij
     Field<Real> continuity_;    ///< c_i = Σ V_j v_ij·∇_i W_ij
     Field<Mat> gradient_;       ///< L_i
     Field<Mat> momentInverse_;  ///< M_i⁻¹ (SfdiAdjoint), M⁰_i⁻¹ (TotalLagrangian)
 
-    // MomentumForm::TotalLagrangian: the reference configuration, fixed at construction.
-    Field<Vec> refPosition_; ///< X_i
-    Field<Real> refVolume_;  ///< V⁰_i
-    NeighbourList refList_;  ///< neighbours of X_i within the kernel support
-    Field<Mat> stressPK1_;   ///< P_i = J_i σ_i F_i⁻ᵀ at the current positions
-    Field<Mat> deformation_; ///< F_i at the current positions (TotalLagrangian)
-    /// F_i and (with velocities) Ḟ_i at positions x from the reference weights.
+    // MomentumForm::TotalLagrangian: the reference configuration, fixed at construction, and
+    // what follows from it alone (computed once instead of every step).
+    Field<Vec> refPosition_;      ///< X_i
+    Field<Real> refVolume_;       ///< V⁰_i
+    NeighbourList refList_;       ///< neighbours of X_i within the kernel support
+    Field<Vec> refWeight_;        ///< g⁰_ij for the k-th pair (i, j) of refList_
+    Field<Vec> refWeightBack_;    ///< g⁰_ji for the same pair
+    Field<Vec> refSeparation_;    ///< X_j − X_i (hourglass control only)
+    Field<Real> hourglassWeight_; ///< V⁰_i V⁰_j W(|X_ij|) E/|X_ij|² (hourglass control only)
+    Field<Mat> stressPK1_;        ///< P_i = J_i σ_i F_i⁻ᵀ at the current positions
+    Field<Mat> deformation_;      ///< F_i at the current positions (TotalLagrangian)
+    /// F_i at positions x from the reference weights.
     Mat deformationGradient(std::size_t i, std::span<const Vec> x) const;
     Vec referenceWeightVector(std::size_t i, Index j) const; ///< g⁰_ij
 };
