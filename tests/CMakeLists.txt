@@ -5,6 +5,8 @@ function(floesph_unit_tests name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main floesph_warnings)
+  # tests/support: helpers shared by every test executable (TempDir.hpp).
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   # Passive OpenMP waiting: tests may share the cores (ctest -j), and spinning threads that
   # wait for a descheduled one slow everything down.
   gtest_discover_tests(${name} PROPERTIES LABELS unit ENVIRONMENT OMP_WAIT_POLICY=PASSIVE DISCOVERY_TIMEOUT 60)

@@ -2,6 +2,7 @@
 # excluded from the default test command; run with `ctest --preset regression`.
 add_executable(test_regression RegressionTest.cpp)
 target_link_libraries(test_regression PRIVATE floesph_waves GTest::gtest GTest::gtest_main floesph_warnings)
+target_include_directories(test_regression PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(test_regression PRIVATE
   FLOESPH_EXE="$<TARGET_FILE:floesph>"
   FLOESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,7 @@
 /// Reduced-resolution runs of the fluid and solid cases, checked against their references with the
 /// tolerances stated in docs/VALIDATION.md.
 
+#include "TempDir.hpp"
 #include "fluid/waves/WaveAnalysis.hpp"
 
 #include <gtest/gtest.h>
@@ -50,9 +51,12 @@ Series readCsv(const fs::path& file) {
     return s;
 }
 
-fs::path runCase(const std::string& caseName, const std::string& overrides) {
-    const fs::path out = fs::temp_directory_path() / ("floesph_regression_" + caseName);
-    fs::remove_all(out);
+/// Run cases/CASE/case.ini with `overrides` into the new folder DIR/NAME and return that folder.
+/// DIR is the test's own floe::test::TempDir (unique, removed when the test ends), so regression
+/// tests run in parallel, or from two checkouts at once, never read each other's probes.
+fs::path runCase(const floe::test::TempDir& dir, const std::string& caseName,
+                 const std::string& overrides, const std::string& name = "out") {
+    const fs::path out = dir.path() / name;
     const std::string cmd = std::string(FLOESPH_EXE) + " run " +
                             (kSource / "cases" / caseName / "case.ini").string() + " " + overrides +
                             " --output.dir=" + out.string() + " --no-plots --no-progress";
@@ -70,7 +74,8 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 
 TEST(Regression, HydrostaticTankAtRestAfterTwoSeconds) {
     // dx = 0.02 m (1250 particles): p_bottom within 2 % of ρ0 g d, max speed below 1 % of √(gd).
-    const fs::path out = runCase("hydrostatic_tank", "--case.dx=0.02");
+    const floe::test::TempDir tmp("regression_hydrostatic_tank");
+    const fs::path out = runCase(tmp, "hydrostatic_tank", "--case.dx=0.02");
     const Series s = readCsv(out / "probes.csv");
     ASSERT_FALSE(s.rows.empty());
     const auto& last = s.rows.back();
@@ -86,7 +91,8 @@ TEST(Regression, DamBreakFrontAgainstMartinMoyce) {
     // T ≥ 1 is asserted below the 20 % measured at this resolution (docs/VALIDATION.md explains
     // why the issue's 8 % is not met).
     const double a = 0.05715, g = 9.81;
-    const fs::path out = runCase("dam_break", "--case.dx=" + std::to_string(a / 20));
+    const floe::test::TempDir tmp("regression_dam_break");
+    const fs::path out = runCase(tmp, "dam_break", "--case.dx=" + std::to_string(a / 20));
     const Series s = readCsv(out / "probes.csv");
     std::vector<double> T, Z;
     const std::size_t c = s.column("front_x");
@@ -149,7 +155,8 @@ TEST(Regression, OscillatingPlateFourLayersPeriodAndEnergy) {
     // error of order (h/H)^1.5 that converges with refinement, docs/VALIDATION.md); the test
     // asserts that known band, [1.14, 1.21], so that both a softer and an unexplained stiffer
     // plate fail. Energy (kinetic + elastic, the `energy` probe) must drift by less than 2 %.
-    const fs::path out = runCase("oscillating_plate", "--case.dx=0.005 --case.t_end=1.5");
+    const floe::test::TempDir tmp("regression_oscillating_plate");
+    const fs::path out = runCase(tmp, "oscillating_plate", "--case.dx=0.005 --case.t_end=1.5");
     const Series s = readCsv(out / "probes.csv");
     ASSERT_GT(s.rows.size(), 100u);
     std::vector<double> t, y, e;
@@ -178,7 +185,8 @@ TEST(Regression, ElasticGateOpensLikeTheExperimentAtFirst) {
     // 0.083 s sample); later the simulated gate, like Yang et al.'s SPH–FEM at E = 12 MPa,
     // opens less than the experiment, which is not asserted here. The interface conserves
     // momentum to round-off (run.json).
-    const fs::path out = runCase("elastic_gate", "--case.t_end=0.085");
+    const floe::test::TempDir tmp("regression_elastic_gate");
+    const fs::path out = runCase(tmp, "elastic_gate", "--case.t_end=0.085");
     const Series s = readCsv(out / "probes.csv");
     std::vector<double> t, dx, dy;
     for (const auto& r : s.rows) {
@@ -199,10 +207,12 @@ TEST(Regression, EverySchemeRunsTheThinGatesFirstFortyMilliseconds) {
     // pressure per dummy he2017 failed at 7.7 ms (the dry face's dummies took the wet side's
     // pressure and pushed the gate into the water); the case's two-sided dummies let every
     // scheme through the opening (the full 0.4 s is the main job, docs/VALIDATION.md).
+    const floe::test::TempDir tmp("regression_elastic_gate_schemes");
     for (const char* scheme : {"zhang2019", "antoci2007", "amini2011", "paredes2013", "he2017"}) {
         SCOPED_TRACE(scheme);
         const fs::path out =
-            runCase("elastic_gate", std::string("--case.t_end=0.04 --coupling.scheme=") + scheme);
+            runCase(tmp, "elastic_gate",
+                    std::string("--case.t_end=0.04 --coupling.scheme=") + scheme, scheme);
         std::stringstream json;
         json << std::ifstream(out / "run.json").rdbuf();
         EXPECT_NE(json.str().find("\"status\": \"completed\""), std::string::npos);
@@ -220,8 +230,9 @@ TEST(Regression, WaveTankCoarseWaveReachesSevenMetres) {
     // (26.4 % and 5.9 % in the 20 s run, docs/WAVE_TANK_VALIDATION.md §3, "α = 0"): the check
     // is that it stays within 30 % of second-order Stokes' a1 = H/2 and that the crest passes
     // at the right time to within 10 % of a period. 33 s on one thread.
+    const floe::test::TempDir tmp("regression_wave_tank");
     const fs::path out =
-        runCase("wave_tank",
+        runCase(tmp, "wave_tank",
                 "--case.dx=0.0625 --case.kappa=2 --case.t_end=12 --geometry.tank=\"-0.375 0 20 "
                 "1.25\" --threads 1");
     const Series s = readCsv(out / "probes.csv");
