@@ -7,4 +7,8 @@ target_compile_definitions(test_regression PRIVATE
   FLOESPH_EXE="$<TARGET_FILE:floesph>"
   FLOESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_regression floesph)
-gtest_discover_tests(test_regression PROPERTIES LABELS regression TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+# Passive OpenMP waiting, as for the unit tests: under ctest -j each run's spinning threads
+# wait for descheduled ones (the hydrostatic tank took 35 s alone on a loaded machine, 10.7 s
+# passive, docs/RELIABILITY.md).
+gtest_discover_tests(test_regression PROPERTIES LABELS regression TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE
+                     DISCOVERY_TIMEOUT 60)
