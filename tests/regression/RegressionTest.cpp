@@ -249,3 +249,35 @@ TEST(Regression, WaveTankCoarseWaveReachesSevenMetres) {
     EXPECT_NEAR(sim.amplitude, 0.06, 0.30 * 0.06);
     EXPECT_LT(std::abs(floe::wrapPhase(sim.phase - ref.phase)) / (2 * std::numbers::pi), 0.10);
 }
+
+TEST(Regression, FloatingFloeSettlesAtItsArchimedesDraft) {
+    // cases/floating_floe at dx = 0.02 (3750 water particles) with the floe 4 particles thick,
+    // to 2 s: over the last 0.5 s the water carries the floe's weight (interface load within
+    // 1 % of 0.30 × 0.05 × 890 × 9.81 N/m) and the draft, the mean gauge level less the floe's
+    // bottom, is (ρ_i/ρ_w) t within 2 % of t (measured at this resolution to 1.9 s: −0.27 % of
+    // t, load −0.08 %; the case's own resolution: −0.14 %, docs/VALIDATION.md).
+    const floe::test::TempDir tmp("regression_floating_floe");
+    const fs::path out = runCase(tmp, "floating_floe",
+                                 "--case.dx=0.02 --solid.dx=0.0125 --case.t_end=2 --threads 1");
+    const Series s = readCsv(out / "probes.csv");
+    ASSERT_GT(s.rows.size(), 300u);
+    std::vector<std::size_t> gauges;
+    for (std::size_t k = 0; k < s.names.size(); ++k)
+        if (s.names[k].rfind("eta_", 0) == 0) gauges.push_back(k);
+    ASSERT_EQ(gauges.size(), 6u);
+    double load = 0.0, draft = 0.0;
+    int n = 0;
+    for (const auto& r : s.rows) {
+        if (r[0] < 1.5) continue;
+        double level = 0.0;
+        for (std::size_t k : gauges)
+            level += r[k] / static_cast<double>(gauges.size());
+        load += r[s.column("load_y")];
+        draft += 0.5 + level - (0.46 + r[s.column("heave")]);
+        ++n;
+    }
+    ASSERT_GT(n, 50);
+    const double weight = 0.30 * 0.05 * 890.0 * 9.81;
+    EXPECT_NEAR(load / n, weight, 0.01 * weight);
+    EXPECT_NEAR(draft / n, 0.89 * 0.05, 0.02 * 0.05);
+}
