@@ -27,6 +27,18 @@ std::string point(const Vec& x) {
     return s.str();
 }
 
+/// The particles of the material point X (within one spacing), or bad input naming the line.
+Field<Index> onTheSolid(const CaseValue& v, const std::string& key, const std::string& what,
+                        const SolidParticles& solid, const Vec& X, Real dx) {
+    Field<Index> at = nearestMaterialPoint(solid, X, dx, dx);
+    if (at.empty())
+        CaseConfig::fail(v, key,
+                         what + " " + point(X) +
+                             " is not on the solid: no solid particle within one spacing (" +
+                             std::to_string(dx) + " m) of it");
+    return at;
+}
+
 } // namespace
 
 CaseLoads readCaseLoads(const CaseConfig& c, const SolidParticles& solid, Real dx,
@@ -42,12 +54,7 @@ CaseLoads readCaseLoads(const CaseConfig& c, const SolidParticles& solid, Real d
         if (!(k >= 0.0))
             CaseConfig::fail(v, "mooring.line",
                              "the stiffness must be >= 0 [N/m per metre of span]; " + mooringUsage);
-        Field<Index> at = nearestMaterialPoint(solid, a, dx, dx);
-        if (at.empty())
-            CaseConfig::fail(v, "mooring.line",
-                             "the attachment point " + point(a) +
-                                 " is not on the solid: no solid particle within one spacing (" +
-                                 std::to_string(dx) + " m) of it");
+        Field<Index> at = onTheSolid(v, "mooring.line", "the attachment point", solid, a, dx);
         if (tank && !tank->contains(b, 1e-9))
             CaseConfig::fail(v, "mooring.line",
                              "the anchor " + point(b) + " lies outside the tank interior (" +
@@ -72,12 +79,7 @@ CaseLoads readCaseLoads(const CaseConfig& c, const SolidParticles& solid, Real d
         const Real ramp = xs.size() > 4 ? xs[4] : 0.0;
         if (!(ramp >= 0.0))
             CaseConfig::fail(v, "load.point", "the ramp time must be >= 0 [s]; " + loadUsage);
-        Field<Index> at = nearestMaterialPoint(solid, x, dx, dx);
-        if (at.empty())
-            CaseConfig::fail(v, "load.point",
-                             "the point " + point(x) +
-                                 " is not on the solid: no solid particle within one spacing (" +
-                                 std::to_string(dx) + " m) of it");
+        Field<Index> at = onTheSolid(v, "load.point", "the point", solid, x, dx);
         out.loads.add(std::make_unique<PointLoad>(std::move(at), f, ramp));
     }
     return out;

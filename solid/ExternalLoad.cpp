@@ -19,6 +19,17 @@ Real ExternalLoads::power(const SolidParticles& s, std::span<const Vec> force) c
     return p;
 }
 
+void addShared(std::span<const Index> particles, const SolidParticles& s, const Vec& total,
+               std::span<Vec> force) {
+    Real mass = 0.0;
+    for (Index i : particles)
+        mass += s.mass[static_cast<std::size_t>(i)];
+    for (Index i : particles) {
+        const auto k = static_cast<std::size_t>(i);
+        force[k] += (s.mass[k] / mass) * total;
+    }
+}
+
 Field<Index> nearestMaterialPoint(const SolidParticles& s, const Vec& X, Real dx, Real reach) {
     Real dmin = std::numeric_limits<Real>::max();
     for (const Vec& x0 : s.initialPosition)

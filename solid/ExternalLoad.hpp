@@ -43,6 +43,11 @@ class ExternalLoads {
     std::vector<std::unique_ptr<ExternalLoad>> loads_;
 };
 
+/// Add `total` to `force`, shared among `particles` in proportion to their mass (a load on a
+/// material point that several tied particles represent).
+void addShared(std::span<const Index> particles, const SolidParticles& s, const Vec& total,
+               std::span<Vec> force);
+
 /// The particles nearest the material point X (initial positions), ties within 1e-6 dx
 /// included, or empty when none lies within `reach` of X. A point on a plate's mid-plane with
 /// an even number of layers gets the two rows that straddle it.

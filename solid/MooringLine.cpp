@@ -36,14 +36,7 @@ void MooringLine::addForce(Real, const SolidParticles& s, std::span<Vec> force) 
     const Real l = r.norm();
     tension_ = tensionAt(l);
     applied_ = (tension_ > 0.0 && l > 0.0) ? Vec(tension_ / l * r) : Vec(Vec::Zero());
-    if (tension_ == 0.0) return;
-    Real mass = 0.0;
-    for (Index i : attachment_)
-        mass += s.mass[static_cast<std::size_t>(i)];
-    for (Index i : attachment_) {
-        const auto k = static_cast<std::size_t>(i);
-        force[k] += (s.mass[k] / mass) * applied_;
-    }
+    if (tension_ > 0.0) addShared(attachment_, s, applied_, force);
 }
 
 } // namespace floe

@@ -24,13 +24,7 @@ Real PointLoad::ramp(Real t) const {
 
 void PointLoad::addForce(Real t, const SolidParticles& s, std::span<Vec> force) {
     applied_ = ramp(t) * force_;
-    Real mass = 0.0;
-    for (Index i : particles_)
-        mass += s.mass[static_cast<std::size_t>(i)];
-    for (Index i : particles_) {
-        const auto k = static_cast<std::size_t>(i);
-        force[k] += (s.mass[k] / mass) * applied_;
-    }
+    addShared(particles_, s, applied_, force);
 }
 
 } // namespace floe
