@@ -154,13 +154,13 @@ SpongeLayer readSponge(const CaseConfig& c, const FluidSetup& s) {
             c.fail("sponge.left_length", "a left layer would damp the wavemaker's waves; it is "
                                          "for tanks without a wavemaker");
         sp.leftEnd = s.tank.lo[0];
-        sp.leftLength = c.requiredReal("sponge.left_length", 1e-9, kInf,
-                                       "a positive length in metres");
+        sp.leftLength =
+            c.requiredReal("sponge.left_length", 1e-9, kInf, "a positive length in metres");
         if (sp.leftEnd + sp.leftLength > sp.start)
-            c.fail("sponge.left_length", "the left layer ends at x = " +
-                                             std::to_string(sp.leftEnd + sp.leftLength) +
-                                             " m, past sponge.start = " +
-                                             std::to_string(sp.start) + " m: the layers overlap");
+            c.fail("sponge.left_length",
+                   "the left layer ends at x = " + std::to_string(sp.leftEnd + sp.leftLength) +
+                       " m, past sponge.start = " + std::to_string(sp.start) +
+                       " m: the layers overlap");
     }
     return SpongeLayer(sp);
 }

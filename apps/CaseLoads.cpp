@@ -14,8 +14,8 @@ std::vector<Real> numbers(const CaseConfig& c, const CaseValue& v, const std::st
                           std::size_t least, std::size_t most, const std::string& usage) {
     const std::vector<Real> xs = c.reals(v, key, 0);
     if (xs.size() < least || xs.size() > most)
-        CaseConfig::fail(v, key,
-                         "expected " + usage + " (" + std::to_string(xs.size()) + " numbers given)");
+        CaseConfig::fail(
+            v, key, "expected " + usage + " (" + std::to_string(xs.size()) + " numbers given)");
     for (Real x : xs)
         if (!std::isfinite(x)) CaseConfig::fail(v, key, "every value must be finite; " + usage);
     return xs;
@@ -65,7 +65,8 @@ CaseLoads readCaseLoads(const CaseConfig& c, const SolidParticles& solid, Real d
         a0 /= static_cast<Real>(at.size());
         const Real rest = xs.size() > 5 ? xs[5] : (b - a0).norm();
         if (!(rest >= 0.0))
-            CaseConfig::fail(v, "mooring.line", "the rest length must be >= 0 [m]; " + mooringUsage);
+            CaseConfig::fail(v, "mooring.line",
+                             "the rest length must be >= 0 [m]; " + mooringUsage);
         auto line = std::make_unique<MooringLine>(std::move(at), b, k, rest);
         out.moorings.push_back(line.get());
         out.loads.add(std::move(line));

@@ -1,9 +1,9 @@
 #include "apps/Compare.hpp"
 
 #include "apps/CaseConfig.hpp"
+#include "apps/Plots.hpp"
 #include "apps/Run.hpp"
 #include "apps/Simulation.hpp"
-#include "apps/Plots.hpp"
 #include "apps/io/AtomicFile.hpp"
 #include "core/Error.hpp"
 #include "coupling/SchemeTable.hpp"

@@ -71,8 +71,7 @@ std::size_t carveFluid(FluidSetup& f, const SolidSetup& s) {
             if (d.maxCoeff() < reach) covered = true;
         }
         if (covered) continue;
-        if (kept != i)
-            p.visitFields([&](const char*, auto& field) { field[kept] = field[i]; });
+        if (kept != i) p.visitFields([&](const char*, auto& field) { field[kept] = field[i]; });
         ++kept;
     }
     const std::size_t removed = p.size() - kept;

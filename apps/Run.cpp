@@ -30,7 +30,6 @@ namespace fs = std::filesystem;
 
 namespace floe::app {
 
-
 RunSettings readSettings(const CaseConfig& c) {
     RunSettings s;
     s.tEnd = c.requiredReal("case.t_end", 1e-12, 1e9, "a positive time in seconds");

@@ -1,8 +1,8 @@
 #include "apps/Simulation.hpp"
 
 #include "apps/CoupledCase.hpp"
-#include "coupling/InterfaceGeometry.hpp"
 #include "core/Error.hpp"
+#include "coupling/InterfaceGeometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -78,10 +78,10 @@ std::unique_ptr<Simulation> Simulation::build(const CaseConfig& c, const fs::pat
         s.fluidProbes_ = Probes::fromCase(c, fluid.params.dx, water, hasSolid);
     }
     if (hasSolid) {
-        s.loads_ = readCaseLoads(c, solid.particles, solid.dx,
-                                 hasFluid ? tankOf(fluid) : std::nullopt);
-        s.solidProbes_ = SolidProbes::fromCase(c, solid.particles, solid.dx, hasFluid,
-                                               solid.bodies, s.loads_.moorings.size());
+        s.loads_ =
+            readCaseLoads(c, solid.particles, solid.dx, hasFluid ? tankOf(fluid) : std::nullopt);
+        s.solidProbes_ = SolidProbes::fromCase(c, solid.particles, solid.dx, hasFluid, solid.bodies,
+                                               s.loads_.moorings.size());
     }
     if (hasFluid && hasSolid) s.readReferences(c);
     if (!resumeFrom.empty())
@@ -105,8 +105,8 @@ void Simulation::assemble(FluidSetup& fluid, SolidSetup& solid) {
         bulkSoundSpeed_ = solid.material.bulkSoundSpeed();
         clamped_ = solid.clamped;
         bodies_ = solid.bodies;
-        solid_ = std::make_unique<SolidSolver>(std::move(solid.particles), solid.material,
-                                               solid.dx, solid.params);
+        solid_ = std::make_unique<SolidSolver>(std::move(solid.particles), solid.material, solid.dx,
+                                               solid.params);
     }
     // The coupling attaches the ice's dummy layer after the walls, so the boundary sets keep
     // their order in the snapshots.
@@ -171,8 +171,9 @@ void Simulation::initialise() {
     } else if (fluid_) {
         fluid_->initialise(startTime());
     }
-    if (solid_) watch_ = BodyWatch(solid_->particles(), bodies_, tankOf(fluidSetup_),
-                                   fluid_ ? fluid_->parameters().dx : 0.0);
+    if (solid_)
+        watch_ = BodyWatch(solid_->particles(), bodies_, tankOf(fluidSetup_),
+                           fluid_ ? fluid_->parameters().dx : 0.0);
 }
 
 Real Simulation::stableTimeStep() const {
@@ -216,9 +217,9 @@ std::vector<std::string> Simulation::probeNames() const {
         for (const auto& n : solidProbes_.names())
             names.push_back(n);
     if (coupling_)
-        for (const char* n : {"load_x", "load_y", "substeps", "E_fluid_kin", "E_fluid_pot",
-                              "E_fluid_int", "E_solid_kin", "E_solid_el", "E_solid_pot",
-                              "W_interface", "W_external"})
+        for (const char* n :
+             {"load_x", "load_y", "substeps", "E_fluid_kin", "E_fluid_pot", "E_fluid_int",
+              "E_solid_kin", "E_solid_el", "E_solid_pot", "W_interface", "W_external"})
             names.emplace_back(n);
     for (std::size_t k = 0; k < loads_.moorings.size(); ++k)
         for (const char* axis : {"_fx", "_fy"})
@@ -235,10 +236,10 @@ void Simulation::sampleProbes(Real t, std::vector<Real>& out) {
     }
     if (coupling_) {
         const EnergyAccount e = fluidEnergy(*fluid_);
-        for (Real v : {last_.loadOnSolid[0], last_.loadOnSolid[kUp], Real(last_.subSteps),
-                       e.fluidKin, e.fluidPot, e.fluidInt, solid_->kineticEnergy(),
-                       solid_->elasticEnergy(), solid_->gravityPotentialEnergy(), work_,
-                       workExternal_})
+        for (Real v :
+             {last_.loadOnSolid[0], last_.loadOnSolid[kUp], Real(last_.subSteps), e.fluidKin,
+              e.fluidPot, e.fluidInt, solid_->kineticEnergy(), solid_->elasticEnergy(),
+              solid_->gravityPotentialEnergy(), work_, workExternal_})
             out.push_back(v);
         if (tipDxColumn_ >= 0) {
             tipDx_.t.push_back(t);

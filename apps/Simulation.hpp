@@ -19,10 +19,10 @@
 ///   W_external            work done by the external loads (moorings, point loads) [J/m];
 /// and any run with mooring lines the force on each anchor, anchor_I_fx, anchor_I_fy [N/m].
 
+#include "apps/BodyWatch.hpp"
 #include "apps/CaseBuilder.hpp"
 #include "apps/CaseConfig.hpp"
 #include "apps/CaseLoads.hpp"
-#include "apps/BodyWatch.hpp"
 #include "apps/Probes.hpp"
 #include "apps/Resume.hpp"
 #include "apps/Run.hpp"

@@ -179,13 +179,12 @@ SolidSetup buildSolidCase(const CaseConfig& c) {
                 for (std::size_t& g : group)
                     if (g == from) g = to;
             } else if (gap < reach) {
-                CaseConfig::fail(plates[k], "solid.plate",
-                                 "lies " + std::to_string(gap) + " m from the plate " +
-                                     std::to_string(j + 1) +
-                                     ", closer than the solid kernel's reach 2h_s = " +
-                                     std::to_string(reach) +
-                                     " m: the two would be bonded as one solid; let them touch "
-                                     "(one body) or leave at least 2h_s between them");
+                CaseConfig::fail(
+                    plates[k], "solid.plate",
+                    "lies " + std::to_string(gap) + " m from the plate " + std::to_string(j + 1) +
+                        ", closer than the solid kernel's reach 2h_s = " + std::to_string(reach) +
+                        " m: the two would be bonded as one solid; let them touch "
+                        "(one body) or leave at least 2h_s between them");
             }
         }
     }

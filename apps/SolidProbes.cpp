@@ -92,8 +92,9 @@ SolidProbes SolidProbes::fromCase(const CaseConfig& c, const SolidParticles& par
             const auto xs = c.reals(args, "probes.probe (" + name + ")", 0);
             if (xs.empty() || xs.size() > 2)
                 CaseConfig::fail(v, "probes.probe",
-                                 "probe '" + name + "': flexure takes X [Y] (initial x of the "
-                                                    "mid-thickness point; Y picks the body)");
+                                 "probe '" + name +
+                                     "': flexure takes X [Y] (initial x of the "
+                                     "mid-thickness point; Y picks the body)");
             p.point << xs[0], xs.size() > 1 ? xs[1] : 0.0;
             p.body = nearestBody(p.point, xs.size() == 1);
             const SolidBody& body = probes.bodies_[p.body];
@@ -105,8 +106,8 @@ SolidProbes SolidProbes::fromCase(const CaseConfig& c, const SolidParticles& par
                 CaseConfig::fail(v, "probes.probe",
                                  "probe '" + name + "': x = " + std::to_string(p.point[0]) +
                                      " is not within one spacing of " + body.name +
-                                     " (initial x from " + std::to_string(lo[p.body][0]) +
-                                     " to " + std::to_string(hi[p.body][0]) + ")");
+                                     " (initial x from " + std::to_string(lo[p.body][0]) + " to " +
+                                     std::to_string(hi[p.body][0]) + ")");
             for (std::size_t i = body.begin; i < body.end; ++i)
                 if ((particles.initialPosition[i] - mid).norm() <= dmin + 1e-6 * dx)
                     p.particles.push_back(static_cast<Index>(i));
@@ -116,8 +117,9 @@ SolidProbes SolidProbes::fromCase(const CaseConfig& c, const SolidParticles& par
             const Real k = xs[0];
             if (!(k >= 1.0 && k <= static_cast<Real>(moorings) && k == std::floor(k)))
                 CaseConfig::fail(v, "probes.probe",
-                                 "probe '" + name + "': mooring_tension takes the line's number, "
-                                                    "1 to " +
+                                 "probe '" + name +
+                                     "': mooring_tension takes the line's number, "
+                                     "1 to " +
                                      std::to_string(moorings) + " (mooring.line in case order)");
             p.line = static_cast<std::size_t>(k) - 1;
         } else if (type == "von_mises_max" || type == "energy") {

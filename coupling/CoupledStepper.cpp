@@ -148,7 +148,8 @@ CoupledStepReport CoupledStepper::step(Real dt) {
             subStart_.assign(s.position.begin(), s.position.end());
             solid_.step(dts, totalForce_);
             for (std::size_t i = 0; i < n; ++i)
-                if (!s.clamped[i]) r.workExternal += externalForce_[i].dot(s.position[i] - subStart_[i]);
+                if (!s.clamped[i])
+                    r.workExternal += externalForce_[i].dot(s.position[i] - subStart_[i]);
         }
         r.externalOnSolid /= static_cast<Real>(r.subSteps);
     }

@@ -81,8 +81,9 @@ void InterfaceGeometry::addBody(std::span<const Vec> reference, const SolidBody&
                            reference[static_cast<std::size_t>(loop[k])])
                               .norm();
         if (step > 1.5 * dx)
-            throw InputError(who + ": the surface is not a simple loop of lattice steps (a gap "
-                                   "of " +
+            throw InputError(who +
+                             ": the surface is not a simple loop of lattice steps (a gap "
+                             "of " +
                              std::to_string(step / dx) +
                              " spacings); Antoci 2007, He 2017 and two-sided dummies need a "
                              "convex body");
@@ -96,7 +97,8 @@ void InterfaceGeometry::addBody(std::span<const Vec> reference, const SolidBody&
     for (std::size_t i = body.begin; i < body.end; ++i) {
         Real best = std::numeric_limits<Real>::max();
         for (std::size_t k = 0; k < m; ++k) {
-            const Real d2 = (reference[i] - reference[static_cast<std::size_t>(loop[k])]).squaredNorm();
+            const Real d2 =
+                (reference[i] - reference[static_cast<std::size_t>(loop[k])]).squaredNorm();
             if (d2 < best) {
                 best = d2;
                 surfaceOf_[i] = static_cast<Index>(k0 + k);
@@ -110,7 +112,8 @@ void InterfaceGeometry::addBody(std::span<const Vec> reference, const SolidBody&
         Real best = std::numeric_limits<Real>::max();
         for (std::size_t k = 0; k < m; ++k) {
             if (normal_[k0 + k].dot(ni) >= 0.0) continue; // same side
-            const Real d2 = (reference[i] - reference[static_cast<std::size_t>(loop[k])]).squaredNorm();
+            const Real d2 =
+                (reference[i] - reference[static_cast<std::size_t>(loop[k])]).squaredNorm();
             if (d2 < best) {
                 best = d2;
                 oppositeOf_[i] = static_cast<Index>(k0 + k);

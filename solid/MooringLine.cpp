@@ -12,8 +12,7 @@ MooringLine::MooringLine(Field<Index> attachment, const Vec& anchor, Real stiffn
       restLength_(restLength) {
     if (attachment_.empty()) throw InputError("mooring line: no attachment particle");
     if (!(stiffness_ >= 0.0))
-        throw InputError("mooring line: stiffness " + std::to_string(stiffness_) +
-                         " must be >= 0");
+        throw InputError("mooring line: stiffness " + std::to_string(stiffness_) + " must be >= 0");
     if (!(restLength_ >= 0.0))
         throw InputError("mooring line: rest length " + std::to_string(restLength_) +
                          " must be >= 0");

@@ -25,8 +25,8 @@ TEST(FloeCaseFiles, TheNoFloeTankIsTheFloeTank) {
         EXPECT_EQ(tank.at(key), value) << key;
     }
     for (const auto& [key, value] : tank) {
-        const bool own = key.rfind("probes.", 0) == 0 || key.rfind("output.", 0) == 0 ||
-                         key == "case.title";
+        const bool own =
+            key.rfind("probes.", 0) == 0 || key.rfind("output.", 0) == 0 || key == "case.title";
         if (!own) {
             EXPECT_TRUE(floe.count(key)) << key << " only in no_floe.ini";
         }

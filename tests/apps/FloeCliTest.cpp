@@ -7,7 +7,6 @@
 #include "FloesphRunner.hpp"
 #include "TempDir.hpp"
 
-
 #include <gtest/gtest.h>
 
 #include <algorithm>

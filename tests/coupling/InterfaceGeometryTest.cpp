@@ -153,7 +153,7 @@ TEST(InterfaceGeometry, NormalsFollowABentPlate) {
         const Vec& X = s.initialPosition[i];
         if (X[0] < -0.189 || X[0] > 0.189) continue;
         const Vec radial = (x[i] - centre).normalized(); // points away from the centre: down
-        const Real side = X[1] > 0.02 ? -1.0 : 1.0;     // top face: towards the centre
+        const Real side = X[1] > 0.02 ? -1.0 : 1.0;      // top face: towards the centre
         EXPECT_NEAR(g.normal()[k].dot(side * radial), 1.0, 1e-3);
     }
 }
@@ -171,8 +171,8 @@ TEST(InterfaceGeometry, SeparateBodiesHaveSeparateLoops) {
     const SolidBody bodies[] = {{"a", 0, n0}, {"b", n0, s.size()}};
     InterfaceGeometry g(s.initialPosition, dx, bodies);
     ASSERT_EQ(g.bodyLoopStart().size(), 3u);
-    EXPECT_EQ(g.bodyLoopStart()[1], 24);                 // 10 × 4: 24 surface particles
-    EXPECT_EQ(g.loop().size(), 24u + 14u);               // 6 × 3: 14
+    EXPECT_EQ(g.bodyLoopStart()[1], 24);   // 10 × 4: 24 surface particles
+    EXPECT_EQ(g.loop().size(), 24u + 14u); // 6 × 3: 14
     for (std::size_t i = 0; i < s.size(); ++i) {
         const bool inA = i < n0;
         const auto k = static_cast<std::size_t>(g.surfaceOf()[i]);
@@ -183,7 +183,7 @@ TEST(InterfaceGeometry, SeparateBodiesHaveSeparateLoops) {
     for (std::size_t k = 0; k < g.loop().size(); ++k) {
         const Vec x = s.position[static_cast<std::size_t>(g.loop()[k])];
         const Vec c = k < 24 ? v2(0.05, 0.02) : v2(0.33, 0.015);
-        EXPECT_GT(g.normal()[k].dot(x - c), 0.0);        // outward of its own body
+        EXPECT_GT(g.normal()[k].dot(x - c), 0.0); // outward of its own body
     }
     // One body made of both (as without `bodies`) is not a simple loop.
     EXPECT_THROW(InterfaceGeometry(s.initialPosition, dx), InputError);

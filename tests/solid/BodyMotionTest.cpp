@@ -16,7 +16,9 @@ Vec v2(Real x, Real y) {
     return v;
 }
 
-SolidParticles iceFloe() { return PlateBuilder::rectangle(v2(0, 0), v2(0.3, 0.05), 0.01, 890.0); }
+SolidParticles iceFloe() {
+    return PlateBuilder::rectangle(v2(0, 0), v2(0.3, 0.05), 0.01, 890.0);
+}
 
 Vec rotate(const Vec& r, Real a) {
     return v2(std::cos(a) * r[0] - std::sin(a) * r[kUp], std::sin(a) * r[0] + std::cos(a) * r[kUp]);
@@ -79,8 +81,7 @@ TEST(BodyMotion, BodiesAreMeasuredApart) {
     for (std::size_t i = n / 2; i < n; ++i)
         p.position[i] += v2(0.0, 0.1);
     EXPECT_NEAR(rigidFit(p, first).centroid[kUp] - rigidFit(p, first).centroid0[kUp], 0.0, 1e-14);
-    EXPECT_NEAR(rigidFit(p, second).centroid[kUp] - rigidFit(p, second).centroid0[kUp], 0.1,
-                1e-12);
+    EXPECT_NEAR(rigidFit(p, second).centroid[kUp] - rigidFit(p, second).centroid0[kUp], 0.1, 1e-12);
     p.velocity.assign(n, v2(1.0, 2.0));
     EXPECT_NEAR((bodyVelocity(p, second) - v2(1.0, 2.0)).norm(), 0.0, 1e-14);
 }

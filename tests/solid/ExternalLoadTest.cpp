@@ -18,7 +18,9 @@ Vec v2(Real x, Real y) {
     v[kUp] = y;
     return v;
 }
-SolidParticles plate() { return PlateBuilder::rectangle(v2(0, 0), v2(0.1, 0.02), 0.01, 900.0); }
+SolidParticles plate() {
+    return PlateBuilder::rectangle(v2(0, 0), v2(0.1, 0.02), 0.01, 900.0);
+}
 } // namespace
 
 TEST(MooringLine, SlackGivesNothingTautGivesStiffnessTimesStretch) {
