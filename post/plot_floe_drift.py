@@ -1,15 +1,18 @@
 #!/usr/bin/python3
 """Drift velocity of a free floe against wave steepness ka, several runs (Z19 Fig. 15).
 
-    /usr/bin/python3 post/plot_floe_drift.py RUN1 RUN2 ... [--out DIR] [--periods 5]
-        [--incident stokes|GAUGE] [--incident-run OTHER_OUTDIR] [--incident-gauge GAUGE]
+    /usr/bin/python3 post/plot_floe_drift.py RUN1[:NOFLOE1] RUN2[:NOFLOE2] ... [--out DIR]
+        [--periods 5] [--incident stokes|GAUGE] [--incident-run OTHER_OUTDIR] [--incident-gauge GAUGE]
 
 Each RUN is a floe output folder analysed as plot_floe_kinematics.py does (the last N whole
 periods; drift = the slope of the surge's linear trend / c; ka from the incident amplitude).
-An --incident-run applies to every run (the same tank without the floe is then assumed for all;
-leave it out for runs of different wave heights). Plots drift/c against ka with the surface
+An --incident-run applies to every run (the same tank without the floe is then assumed for all);
+for runs of different waves, pair each run with its own tank without the floe as RUN:NOFLOE (the
+gauge is --incident-gauge's). Plots drift/c against ka with the surface
 Stokes drift u_s(0)/c = (ka)^2 cosh(2kd)/(2 sinh^2 kd) (Z19 (31)) for each relative depth kd
-among the runs, and the peak-to-peak estimate (NUMERICS §6) as open symbols. Writes
+among the runs, the closed-tank surface drift u_s(0) - Q/d (dashed: the Stokes drift less the
+return current of a tank closed at both ends; not a target) and the peak-to-peak estimate
+(NUMERICS §6) as open symbols. Writes
 DIR/floe_drift.png, DIR/floe_drift_errors.md and DIR/floe_drift_errors.csv (DIR default: the
 current folder).
 """
@@ -35,17 +38,23 @@ from theory import linear_floe as lf  # noqa: E402
 
 def gather(runs, periods=5, incident="stokes", incident_run=None, names=None):
     """[dict of plot_floe_kinematics.analyse] for every run, sorted by ka."""
-    out = [kin.analyse(r, periods, incident, incident_run, names) for r in runs]
+    out = []
+    for spec in runs:
+        run, _, own = spec.partition(":")
+        if own and incident == "stokes":
+            raise fa.PostError(f"{spec}: a paired no-floe run needs --incident-gauge NAME")
+        out.append(kin.analyse(run, periods, incident, own or incident_run, names))
     return sorted(out, key=lambda r: r["ka"])
 
 
 def write_outputs(results, out):
     os.makedirs(out, exist_ok=True)
     header = ("run", "ka", "kd", "drift/c (trend)", "drift/c (peaks)", "Stokes u_s(0)/c",
-              "ratio", "result")
+              "ratio", "result", "closed tank /c", "ratio to closed tank")
     rows = [(r["outdir"], f"{r['ka']:.4f}", f"{r['kd']:.4f}", f"{r['drift_over_c']:.5f}",
              f"{r['drift_peaks_over_c']:.5f}", f"{r['stokes_over_c']:.5f}", f"{r['drift_ratio']:.2f}",
-             kin.verdict(r["pass_drift"])) for r in results]
+             kin.verdict(r["pass_drift"]), f"{r['closed_tank_over_c']:.5f}",
+             f"{r['closed_tank_ratio']:.2f}") for r in results]
     with open(os.path.join(out, "floe_drift_errors.csv"), "w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
         w.writerow(header)
@@ -65,7 +74,9 @@ def write_outputs(results, out):
     kmax = 1.15 * max(ka.max(), 1e-3)
     grid = np.linspace(0.0, kmax, 200)
     for kd in sorted({round(r["kd"], 3) for r in results}):
-        ax.plot(grid, lf.stokes_drift_over_c(grid, kd), "-", label=f"Stokes drift, kd = {kd:g}")
+        line, = ax.plot(grid, lf.stokes_drift_over_c(grid, kd), "-", label=f"Stokes drift, kd = {kd:g}")
+        ax.plot(grid, lf.closed_tank_drift_over_c(grid, kd), "--", color=line.get_color(),
+                label=f"closed tank u_s(0) - Q/d, kd = {kd:g}")
     ax.set_xlabel("ka")
     ax.set_ylabel("drift velocity / c")
     ax.set_xlim(0, kmax)
@@ -79,14 +90,15 @@ def write_outputs(results, out):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("runs", nargs="+", help="floe output folders")
+    ap.add_argument("runs", nargs="+", help="floe output folders, each optionally :NOFLOE_FOLDER")
     ap.add_argument("--out", default=".", help="folder for the figure and table (default .)")
     kin.add_incident_arguments(ap)
     args = ap.parse_args(argv)
     try:
-        for r in args.runs:
-            if not os.path.isdir(r):
-                raise fa.PostError(f"no output folder {r}")
+        for spec in args.runs:
+            for r in filter(None, spec.partition(":")[::2]):
+                if not os.path.isdir(r):
+                    raise fa.PostError(f"no output folder {r}")
         results = gather(args.runs, args.periods, kin.incident_choice(args), args.incident_run,
                          {"surge": args.surge, "heave": args.heave, "pitch": args.pitch})
         png, rows = write_outputs(results, args.out)

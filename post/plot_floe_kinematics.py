@@ -25,7 +25,10 @@ mean of (successive surge peak displacement) / (time between them) over the wind
 Small-floe theory (post/theory/linear_floe.py): heave RAO 1, surge RAO coth(kd), drift = the
 surface Stokes drift u_s(0)/c = (ka)^2 cosh(2kd)/(2 sinh^2 kd) (Z19 (31)). Targets: heave RAO
 within 10 % of 1, surge RAO within 15 % of coth(kd), drift between 0.8 and 3 Stokes drifts.
-Pitch is reported as amplitude / (k a) (the wave slope), with no target.
+Pitch is reported as amplitude / (k a) (the wave slope), with no target. Also reported, not a
+target: the drift over the closed-tank surface drift u_s(0) - Q/d, what a surface water particle
+of a tank closed at both ends drifts at once the return current carries the waves' mass
+transport Q back (post/theory/linear_floe.py).
 
 Writes OUTDIR/floe_kinematics.png (surge, heave, pitch time series with the fits, like Z19
 Fig. 13), OUTDIR/floe_kinematics_errors.md and OUTDIR/floe_kinematics_errors.csv. Exit status 2
@@ -118,6 +121,9 @@ def analyse(outdir, periods=5, incident="stokes", incident_run=None, names=None)
     surge_th = lf.surge_rao(k, d)
     stokes = lf.stokes_drift(a, omega, k, d) / c
     ratio = drift / stokes
+    # not a target: what a surface particle of a closed tank drifts at (the return current
+    # carries the waves' mass transport back; post/theory/linear_floe.py)
+    closed = lf.closed_tank_drift(a, omega, k, d) / c
     moorings = {n: (float(np.mean(v[mask])), float(np.max(v[mask])))
                 for n, v in probes.items() if n.startswith("mooring_tension")}
     return {
@@ -127,6 +133,7 @@ def analyse(outdir, periods=5, incident="stokes", incident_run=None, names=None)
         "mask": mask, "heave_rao": heave_rao, "surge_rao": surge_rao, "pitch_rao": pitch_rao,
         "drift_over_c": drift, "drift_peaks_over_c": drift_peaks, "surge_rao_theory": surge_th,
         "stokes_over_c": stokes, "drift_ratio": ratio, "moorings": moorings,
+        "closed_tank_over_c": closed, "closed_tank_ratio": drift / closed,
         "pass_heave": abs(heave_rao - 1.0) <= HEAVE_TOL,
         "pass_surge": abs(surge_rao / surge_th - 1.0) <= SURGE_TOL,
         "pass_drift": DRIFT_RANGE[0] <= ratio <= DRIFT_RANGE[1],
@@ -148,6 +155,9 @@ def table_rows(r):
          f"{r['drift_ratio']:.2f} x Stokes", f"{DRIFT_RANGE[0]}-{DRIFT_RANGE[1]} x Stokes",
          verdict(r["pass_drift"])),
         ("drift / c (surge peaks)", f"{r['drift_peaks_over_c']:.5f}", "", "", "", ""),
+        ("drift / c (trend)", f"{r['drift_over_c']:.5f}",
+         f"{r['closed_tank_over_c']:.5f} (closed tank u_s(0) - Q/d)",
+         f"{r['closed_tank_ratio']:.2f} x closed tank", "(not a target)", ""),
         ("pitch / (k a)", f"{r['pitch_rao']:.4f}", "", "", "", ""),
     ]
 

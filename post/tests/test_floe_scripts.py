@@ -159,6 +159,27 @@ class KinematicsTest(TempDirTest):
         np.testing.assert_allclose([r["drift_ratio"] for r in res], [1.0, 1.5, 2.0], rtol=1e-8)
         self.assertTrue(res[0]["ka"] < res[1]["ka"] < res[2]["ka"])
 
+    def test_drift_runs_paired_with_their_own_tank(self):
+        # two wave heights, each floe run with its own no-floe tank whose gauge gives a
+        specs, amps = [], (0.004, 0.013)
+        for i, (fac, amp) in enumerate(zip((0.5, 1.5), amps)):
+            floe, tank = (os.path.join(self.tmp, f"{n}{i}") for n in ("floe", "tank"))
+            self.make_run(floe, a_fac=fac)
+            self.make_run(tank, a_fac=fac, extra=lambda t, om, amp=amp: {"eta_floe": amp * np.cos(om * t)})
+            specs.append(f"{floe}:{tank}")
+        res = plot_floe_drift.gather(specs, incident="eta_floe")
+        np.testing.assert_allclose([r["a"] for r in res], amps, rtol=1e-10)
+        # the closed-tank surface drift is below the Stokes drift by the return current Q/d
+        for r in res:
+            q = lf.mass_transport(r["a"], r["omega"], r["k"], r["depth"])
+            self.assertAlmostEqual(r["stokes_over_c"] - r["closed_tank_over_c"],
+                                   q / r["depth"] / r["celerity"], places=14)
+        rc, text = quiet(plot_floe_drift.main, specs + ["--incident-gauge", "eta_floe", "--out", self.tmp])
+        self.assertEqual(rc, 0, text)
+        rc, text = quiet(plot_floe_drift.main, specs)
+        self.assertEqual(rc, 2)
+        self.assertIn("needs --incident-gauge", text)
+
 
 class PointLoadTest(TempDirTest):
     E, NU, THICK, L = 5e8, 0.3, 0.01, 1.0

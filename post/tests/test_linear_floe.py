@@ -79,6 +79,35 @@ class StokesDriftTest(unittest.TestCase):
                                    [lf.stokes_drift_over_c(0.1, w.kd), lf.stokes_drift_over_c(0.2, w.kd)])
 
 
+class ClosedTankTest(unittest.TestCase):
+    def test_transport_is_the_depth_integral_of_the_drift(self):
+        for d, T in ((0.5, 1.10685), (0.5, 1.5688), (2.0, 0.8)):
+            w = lf.LinearWave(d, period=T, amplitude=0.03)
+            ys = np.linspace(-d, 0.0, 20001)
+            integral = np.trapz(w.stokes_drift(ys), ys)
+            # trapezoid rule on 20 000 intervals: O(h^2) error of about 1e-7
+            self.assertLess(abs(integral / w.mass_transport() - 1), 1e-6)
+            # the closed tank's Lagrangian mean carries no net volume
+            self.assertLess(abs(np.trapz(w.closed_tank_drift(ys), ys)) / w.mass_transport(), 1e-6)
+
+    def test_surface_value_and_normalisation(self):
+        # the floe_kinematics wave, lambda = 1.8 m, ka = 0.1: the return current is 28 % of the
+        # surface Stokes drift
+        w = lf.LinearWave(0.5, period=1.10685, amplitude=0.02865)
+        self.assertAlmostEqual(w.closed_tank_drift() / w.stokes_drift(), 0.7141, places=3)
+        self.assertAlmostEqual(lf.closed_tank_drift_over_c(w.ka, w.kd),
+                               w.closed_tank_drift() / w.celerity, places=14)
+        with self.assertRaises(ValueError):
+            lf.closed_tank_drift(0.01, 5.0, 2.5, math.inf)
+
+    def test_deep_tank_return_current_is_one_over_2kd_of_the_drift(self):
+        # deep water: u_s(0) -> a^2 omega k and Q -> a^2 omega / 2, so (Q/d) / u_s(0) -> 1/(2kd)
+        w = lf.LinearWave(50.0, period=1.0, amplitude=0.01)
+        self.assertGreater(w.kd, 100)
+        ratio = 1.0 - w.closed_tank_drift() / w.stokes_drift()
+        self.assertLess(abs(ratio * 2.0 * w.kd - 1), 1e-9)
+
+
 class CliTest(unittest.TestCase):
     def test_cli(self):
         import contextlib

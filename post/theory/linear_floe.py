@@ -19,6 +19,11 @@ Formulas (y measured up from the still surface, depth d, amplitude a, omega = 2 
   normalised by c: u_s / c = (k a)^2 cosh(2k(y+d)) / (2 sinh^2 kd).
   Limits at y = 0: deep water u_s -> a^2 omega k = (ka)^2 c; shallow water
   u_s -> (a/d)^2 c / 2 (with c -> sqrt(g d)).
+* Closed tank (a flume with a wall or a piston at each end, Z19's and ours): the waves' mass
+  transport Q = integral of u_s over the depth = a^2 omega / (2 tanh kd) cannot leave the tank,
+  so once the waves are steady a mean Eulerian return current -Q/d flows back (uniform over the
+  depth in inviscid theory: Longuet-Higgins 1953; Dean & Dalrymple 1991 ch. 7). A surface
+  particle then drifts at u_s(0) - Q/d, the "closed-tank surface drift".
 
 Units: SI throughout. No dependence on the rest of FloeSPH; numpy only.
 """
@@ -116,6 +121,12 @@ class LinearWave:
     def stokes_drift_over_c(self, y=0.0):
         return self.stokes_drift(y) / self.celerity
 
+    def mass_transport(self):
+        return mass_transport(self.amplitude, self.omega, self.k, self.depth)
+
+    def closed_tank_drift(self, y=0.0):
+        return closed_tank_drift(self.amplitude, self.omega, self.k, self.depth, y)
+
 
 def surge_rao(k, depth):
     """coth(k d): horizontal over vertical particle excursion at the still surface."""
@@ -138,6 +149,21 @@ def stokes_drift(a, omega, k, depth, y=0.0):
     return float(out) if out.ndim == 0 else out
 
 
+def mass_transport(a, omega, k, depth):
+    """Volume flux of the Stokes drift per unit span, Q = integral_{-d}^{0} u_s dy
+    = a^2 omega / (2 tanh kd) (m^2/s)."""
+    return a * a * omega / (2.0 * math.tanh(k * depth))
+
+
+def closed_tank_drift(a, omega, k, depth, y=0.0):
+    """Lagrangian mean velocity at depth y in a closed tank: the Stokes drift plus the uniform
+    return current that carries the mass transport back, u_s(y) - Q/d. Its depth integral is
+    zero. Finite depth only (an infinitely deep tank has no return current)."""
+    if math.isinf(depth):
+        raise ValueError("closed_tank_drift: a closed tank has a finite depth")
+    return stokes_drift(a, omega, k, depth, y) - mass_transport(a, omega, k, depth) / depth
+
+
 def stokes_drift_over_c(ka, kd, y_over_d=0.0):
     """Surface (or depth y = y_over_d * d) Stokes drift normalised by the celerity, as a function
     of the steepness ka and the relative depth kd alone: (ka)^2 cosh(2kd(1 + y/d))/(2 sinh^2 kd).
@@ -148,6 +174,14 @@ def stokes_drift_over_c(ka, kd, y_over_d=0.0):
              / (-math.expm1(-2.0 * kd)) ** 2)
     out = ka * ka * ratio
     return float(out) if out.ndim == 0 else out
+
+
+def closed_tank_drift_over_c(ka, kd, y_over_d=0.0):
+    """closed_tank_drift / c as a function of ka and kd alone: the Stokes drift over c minus
+    (ka)^2 / (2 kd tanh kd)."""
+    ka = np.asarray(ka, dtype=float)
+    out = stokes_drift_over_c(ka, kd, y_over_d) - ka * ka / (2.0 * kd * math.tanh(kd))
+    return float(out) if np.ndim(out) == 0 else out
 
 
 def main(argv=None):
@@ -173,6 +207,9 @@ def main(argv=None):
     print(f"heave RAO = 1, surge RAO = coth(kd) = {w.surge_rao():.6g}")
     print(f"a = {a:.6g} m, ka = {w.ka:.5g}: surface Stokes drift u_s(0) = {w.stokes_drift():.6g} "
           f"m/s, u_s(0)/c = {w.stokes_drift_over_c():.6g}")
+    print(f"closed tank: mass transport Q = {w.mass_transport():.6g} m^2/s, return current "
+          f"-Q/d = {-w.mass_transport() / w.depth:.6g} m/s, surface drift u_s(0) - Q/d = "
+          f"{w.closed_tank_drift():.6g} m/s ({w.closed_tank_drift() / w.celerity:.6g} c)")
     return 0
 
 
