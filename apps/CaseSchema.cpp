@@ -34,6 +34,8 @@ const std::vector<KeySpec>& caseSchema() {
         {"solid.dx", false, "solid particle spacing [m] (default case.dx)"},
         {"solid.kappa", false, "solid smoothing length ratio h/dx in [1, 3] (default 1.3)"},
         {"solid.alpha", false, "solid artificial viscosity alpha >= 0 (default 1)"},
+        {"solid.cfl", false,
+         "solid time-step factor C_s of Z19 (20), dt_s = C_s h_s / c_s, in (0, 1] (default 0.3)"},
         {"solid.gravity", false,
          "body acceleration of the solid [m/s^2], one number per axis (default 0 0)"},
         {"solid.artificial_stress", false,

@@ -34,6 +34,9 @@ SolidParameters readParameters(const CaseConfig& c) {
     SolidParameters p;
     p.kappa = c.real("solid.kappa", p.kappa, 1.0, 3.0, "a ratio h/dx in [1, 3]");
     p.alpha = c.real("solid.alpha", p.alpha, 0.0, 1e3, "a non-negative viscosity coefficient");
+    // Z19 (20)'s 0.3 by default; docs/PERFORMANCE.md ("Solid step factor") has the measured
+    // stability limits of the plate, above which a case may choose its own
+    p.dtFactor = c.real("solid.cfl", p.dtFactor, 1e-6, 1.0, "a factor in (0, 1]");
     p.artificialStressEpsilon = c.real("solid.artificial_stress", p.artificialStressEpsilon, 0.0,
                                        1.0, "an artificial-stress epsilon in [0, 1]");
     p.artificialStressExponent =

@@ -8,7 +8,7 @@
 /// (freebeam: the plate's free part alone, unclamped, started in its first free–free mode, to
 /// separate the clamp's effect from the beam's)
 /// options: --alpha A --beta B --xsph E --kappa K --pwave --dtfactor C --out FILE.csv
-///          --epsilon E --hourglass G --z19 --adjoint --tl --gradient sfdi|kernel|corrected --modes
+///          --nu NU (plate, freebeam) --epsilon E --hourglass G --z19 --adjoint --tl --gradient sfdi|kernel|corrected --modes
 ///          --dump FILE.csv
 
 #include "solid/PlateBuilder.hpp"
@@ -43,6 +43,7 @@ struct Options {
     std::string reference;
     std::string dump;   ///< final particle state (x, y, X, Y, σ_xx, σ_yy, σ_xy) as CSV
     bool modes = false; ///< linear eigen-analysis instead of a time run
+    Real nu = 0.3975; ///< Poisson ratio of the plate and the free beam (Gray et al.: 0.3975)
     SolidParameters par;
 };
 
@@ -76,6 +77,8 @@ Options parse(int argc, char** argv) {
             o.par.xsph = std::stod(value());
         else if (a == "--kappa")
             o.par.kappa = std::stod(value());
+        else if (a == "--nu")
+            o.nu = std::stod(value());
         else if (a == "--dtfactor")
             o.par.dtFactor = std::stod(value());
         else if (a == "--epsilon")
@@ -342,7 +345,7 @@ void printModes(const SolidParticles& p, const ElasticMaterial& m, const SolidPa
 int runPlate(const Options& o) {
     // Gray, Monaghan & Swift (2001) / reference README: L = 0.2 m free, H = 0.02 m, clamp 0.06 m.
     const Real L = 0.2, H = 0.02, clampLength = 0.06, kL = 1.875104;
-    const ElasticMaterial m(2.0e6, 0.3975, 1000.0);
+    const ElasticMaterial m(2.0e6, o.nu, 1000.0);
     const Real dx = H / o.layers;
     Vec lo = Vec::Zero(), hi = Vec::Zero();
     lo[0] = -clampLength;
@@ -417,7 +420,7 @@ int runFreeBeam(const Options& o) {
     // φ(x) = cosh βx + cos βx − σ(sinh βx + sin βx), βL = 4.730041,
     // σ = (cosh βL − cos βL)/(sinh βL − sin βL); ω² = E' I β⁴/(ρ A), E' = E/(1 − ν²).
     const Real L = 0.2, H = 0.02, bL = 4.730041;
-    const ElasticMaterial m(2.0e6, 0.3975, 1000.0);
+    const ElasticMaterial m(2.0e6, o.nu, 1000.0);
     const Real dx = H / o.layers;
     Vec lo = Vec::Zero(), hi = Vec::Zero();
     hi[0] = L;

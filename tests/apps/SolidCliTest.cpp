@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -135,6 +136,39 @@ TEST(SolidCli, TinyPlateRunsAndWritesTipProbes) {
     EXPECT_NE(json.str().find("\"solid_particles\": 96"), std::string::npos) << json.str();
     EXPECT_NE(json.str().find("\"status\": \"completed\""), std::string::npos);
     EXPECT_TRUE(fs::exists(out / "snap_000000.h5"));
+}
+
+namespace {
+/// The number after `"key": ` in a run.json text (NaN when the key is absent).
+double jsonNumber(const std::string& json, const std::string& key) {
+    const auto at = json.find("\"" + key + "\": ");
+    return at == std::string::npos ? std::nan("") : std::stod(json.substr(at + key.size() + 4));
+}
+} // namespace
+
+TEST(SolidCli, StepFactorSetsTheSolidTimeStep) {
+    floe::test::TempDir tmp;
+    const fs::path out = tmp.path() / "out";
+    std::string text = tinyPlate(out);
+    replace(text, "t_end = 0.005", "t_end = 0.0002");
+    const auto f = writeCase(tmp.path(), text);
+    auto timeStep = [&](const std::string& extra) {
+        const Result r = run("run " + f.string() + " --no-progress --no-plots" + extra);
+        EXPECT_EQ(r.code, 0) << r.output;
+        std::ifstream report(out / "run.json");
+        std::stringstream json;
+        json << report.rdbuf();
+        return jsonNumber(json.str(), "time_step");
+    };
+    const double dflt = timeStep(""), half = timeStep(" --solid.cfl=0.15");
+    ASSERT_TRUE(dflt > 0.0) << dflt;
+    // Z19 (20): dt_s = C_s h_s / c_s, default C_s = 0.3
+    EXPECT_NEAR(half / dflt, 0.5, 1e-12);
+    const fs::path bad = tmp.path() / "bad";
+    const std::string badOut = " --output.dir=" + bad.string();
+    expectInputError(run("run " + f.string() + badOut + " --solid.cfl=0"), bad,
+                     {"command line", "solid.cfl", "(0, 1]"});
+    expectInputError(run("run " + f.string() + badOut + " --solid.cfl=1.5"), bad, {"solid.cfl"});
 }
 
 TEST(SolidCli, FluidKeyInSolidCaseIsRejected) {

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <string>
@@ -15,12 +17,12 @@ namespace {
 // thickness 0.02 m.
 struct Plate {
     static constexpr Real L = 0.2, H = 0.02, clampLength = 0.06, kL = 1.875104;
-    const ElasticMaterial material{2.0e6, 0.3975, 1000.0};
+    const ElasticMaterial material;
     SolidParticles particles;
     Field<Index> tip;
     Real dx;
 
-    Plate(int layers, Real Vf) : dx(H / layers) {
+    Plate(int layers, Real Vf, Real nu = 0.3975) : material(2.0e6, nu, 1000.0), dx(H / layers) {
         Vec lo = Vec::Zero(), hi = Vec::Constant(H);
         lo[0] = -clampLength;
         hi[0] = L;
@@ -500,4 +502,47 @@ TEST(SolidSolver, HourglassControlIsZeroForAffineMotionAndConservesMomentum) {
         EXPECT_LT(total.norm(), 1e-12 * scale);
         EXPECT_GT(scale, 0.0);
     }
+}
+
+namespace {
+/// Largest particle speed after `steps` steps of the 4- or 8-layer plate at the step factor
+/// `factor` (Δt_s = factor h_s / c_s), or +inf when the solver's watchdog stops it.
+Real speedAfter(int layers, Real alpha, Real factor, int steps, Real nu = 0.3975) {
+    Plate plate(layers, 0.01, nu);
+    SolidParameters par;
+    par.alpha = alpha;
+    par.dtFactor = factor;
+    SolidSolver s(plate.particles, plate.material, plate.dx, par);
+    try {
+        for (int n = 0; n < steps; ++n)
+            s.step(s.stableTimeStep());
+    } catch (const NumericalError&) {
+        return std::numeric_limits<Real>::infinity();
+    }
+    Real vmax = 0.0;
+    for (const Vec& v : s.particles().velocity)
+        vmax = std::max(vmax, v.norm());
+    return vmax;
+}
+} // namespace
+
+// The measured stability limit of the step factor (docs/PERFORMANCE.md, "Solid step factor"):
+// the Gray plate (ν = 0.3975) runs at up to 0.65 with α = 1 (0.7 with α = 0.1) and blows up
+// within a few dozen steps at 0.7 / 0.75 and above, at 4 and 8 layers alike; at the floes'
+// ν = 0.3 the limit is 0.60–0.65 (α = 1), lower because c_s is the bulk sound speed, not the
+// faster P wave. Z19 (20)'s default 0.3 is half the limit. This pins the margin: a change that
+// shrinks it fails here.
+TEST(SolidSolver, StepFactorStabilityLimitOfThePlate) {
+    const Real v0 = 0.01 * Plate{4, 0.0}.material.bulkSoundSpeed(); // the tip's initial speed
+    for (int layers : {4, 8}) {
+        for (Real factor : {0.3, 0.45, 0.6})
+            EXPECT_LT(speedAfter(layers, 1.0, factor, 150), 1.5 * v0)
+                << layers << " layers, factor " << factor;
+        EXPECT_GT(speedAfter(layers, 1.0, 0.8, 150), 10.0 * v0) << layers << " layers, 0.8";
+        EXPECT_LT(speedAfter(layers, 0.1, 0.7, 150), 1.5 * v0) << layers << " layers, α 0.1";
+        EXPECT_GT(speedAfter(layers, 0.1, 0.9, 150), 10.0 * v0) << layers << " layers, α 0.1";
+    }
+    const Real v03 = 0.01 * Plate{4, 0.0, 0.3}.material.bulkSoundSpeed();
+    EXPECT_LT(speedAfter(4, 1.0, 0.55, 150, 0.3), 1.5 * v03) << "ν 0.3, factor 0.55";
+    EXPECT_GT(speedAfter(4, 1.0, 0.75, 150, 0.3), 10.0 * v03) << "ν 0.3, factor 0.75";
 }
