@@ -31,6 +31,11 @@ const std::vector<KeySpec>& caseSchema() {
         {"solid.rho0", false, "solid reference density [kg/m^3] (> 0, default 1000)"},
         {"solid.E", false, "Young's modulus [Pa] (> 0; required in solid mode)"},
         {"solid.nu", false, "Poisson ratio in (-1, 0.5) (required in solid mode)"},
+        {"solid.plane", false,
+         "2-D idealisation of the third direction: strain (default; epsilon_zz = 0, sigma_zz "
+         "tracked: a body long in z) | stress (sigma_zz = 0: a thin plate with free side faces; "
+         "in-plane moduli E/(1 - nu^2), the sound speed and time step with them; "
+         "docs/NUMERICS.md, Solid)"},
         {"solid.dx", false, "solid particle spacing [m] (default case.dx)"},
         {"solid.kappa", false, "solid smoothing length ratio h/dx in [1, 3] (default 1.3)"},
         {"solid.alpha", false, "solid artificial viscosity alpha >= 0 (default 1)"},
@@ -127,11 +132,17 @@ const std::vector<KeySpec>& caseSchema() {
          "reference tip series (time, Ux, Uy CSV), relative to the case file, for the "
          "tip_vs_reference plot"},
         {"reference.front", false, "reference front data (T, Z/a), relative to the case file"},
-        {"reference.tip_dx", false,
-         "coupled mode: measured horizontal tip displacement (time value per line), relative to "
-         "the case file; its first value is subtracted; gives Er_d (NUMERICS 7) and the gate_tip "
-         "plot"},
-        {"reference.tip_dy", false, "coupled mode: as reference.tip_dx, vertical"},
+        {"reference.series", true,
+         "coupled mode: LABEL PROBE FILE, one reference solution's series for one tip probe "
+         "(repeatable): LABEL names the reference (lower-case letters, digits, '_'; e.g. "
+         "experiment, yang2012_sphfem) and the Er_d entries er_d_horizontal_LABEL / "
+         "er_d_vertical_LABEL of run.json and comparison.csv; PROBE a tip_dx (horizontal) or "
+         "tip_dy (vertical) probe of the case; FILE 'time value' per line, relative to the case "
+         "file, its first value subtracted when sampled within 5 ms of t = 0. A label has at most "
+         "one series per axis. Every probe/reference pair gets its Er_d (NUMERICS 7)"},
+        {"reference.primary", false,
+         "coupled mode: the label of the reference the case is validated against, listed first "
+         "in what run and compare print (default: the first reference.series label)"},
         {"coupling.acceleration_relaxation", false,
          "coupled mode: relaxation factor w in (0, 1] of the solid acceleration the fluid sees in "
          "the Adami pressure of the ice layer, a* <- w a + (1 - w) a* (default 0.2; 1 = Z19 as "

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -109,32 +110,54 @@ int compareSchemes(const fs::path& caseFile, const std::vector<std::string>& ove
         rows.push_back(s);
     }
 
+    // Every run of the comparison reads the same case, so the first row's references name the
+    // columns of all rows.
+    const std::vector<ReferenceError> refs =
+        rows.empty() ? std::vector<ReferenceError>{} : rows.front().references;
     std::ostringstream md, csv;
     md << "# Interface schemes compared: " << caseFile.string() << "\n\n"
-       << "Er_d = sqrt(sum (d - d0)^2) / sqrt(sum d0^2) against the reference over 0-0.4 s "
-          "(NUMERICS 7); momentum imbalance = sum |interface momentum created| / sum |load| dt.\n\n"
-       << "| scheme | status | Er_d horiz. [%] | Er_d vert. [%] | peak dx [m] | at t [s] | peak dy "
-          "[m] | at t [s] | wall [s] | solid share | sub-steps mean / max | momentum imbalance |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    csv << "scheme,status,t_reached,er_d_horizontal,er_d_vertical,peak_dx,t_peak_dx,peak_dy,"
-           "t_peak_dy,wall_seconds,solid_share,substeps_mean,substeps_max,momentum_imbalance,"
-           "fluid_particles,solid_particles,steps\n";
+       << "Er_d = sqrt(sum (d - d0)^2) / sqrt(sum d0^2) over 0-0.4 s (NUMERICS 7) against each "
+          "reference of the case";
+    if (!refs.empty()) md << " (primary: " << refs.front().label << ")";
+    md << "; momentum imbalance = sum |interface momentum created| / sum |load| dt.\n\n"
+       << "| scheme | status |";
+    for (const auto& ref : refs)
+        md << " Er_d dx " << ref.label << " [%] | Er_d dy " << ref.label << " [%] |";
+    md << " peak dx [m] | at t [s] | peak dy [m] | at t [s] | wall [s] | solid share | sub-steps "
+          "mean / max | momentum imbalance |\n"
+       << "|---|---|";
+    for (std::size_t k = 0; k < refs.size(); ++k)
+        md << "---|---|";
+    md << "---|---|---|---|---|---|---|---|\n";
+    csv << "scheme,status,t_reached,";
+    for (const auto& ref : refs)
+        csv << "er_d_horizontal_" << ref.label << ",er_d_vertical_" << ref.label << ",";
+    csv << "peak_dx,t_peak_dx,peak_dy,t_peak_dy,wall_seconds,solid_share,substeps_mean,"
+           "substeps_max,momentum_imbalance,fluid_particles,solid_particles,steps\n";
     for (const auto& r : rows) {
         const bool ok = r.status == "completed";
         const std::string status = ok ? "completed" : "failed at t = " + num(r.tReached, 4) + " s";
         // A failed run's Er_d covers only 0 … t_reached: marked, not comparable.
         const std::string partial = ok ? "" : " (to t = " + num(r.tReached, 3) + " s)";
-        md << "| " << r.scheme << " | " << status << " | " << percent(r.erDx) << partial << " | "
-           << percent(r.erDy) << partial << " | " << num(r.peakDx, 4) << " | " << num(r.tPeakDx, 3)
-           << " | " << num(r.peakDy, 4) << " | " << num(r.tPeakDy, 3) << " | "
-           << num(r.wallSeconds, 1) << " | " << num(r.solidShare, 2) << " | "
-           << num(r.subStepsMean, 1) << " / " << r.subStepsMax << " | " << sci(r.momentumImbalance)
-           << " |\n";
-        csv << r.scheme << "," << (ok ? "completed" : "failed") << "," << r.tReached << ","
-            << r.erDx << "," << r.erDy << "," << r.peakDx << "," << r.tPeakDx << "," << r.peakDy
-            << "," << r.tPeakDy << "," << r.wallSeconds << "," << r.solidShare << ","
-            << r.subStepsMean << "," << r.subStepsMax << "," << r.momentumImbalance << ","
-            << r.fluidParticles << "," << r.solidParticles << "," << r.steps << "\n";
+        md << "| " << r.scheme << " | " << status << " |";
+        csv << r.scheme << "," << (ok ? "completed" : "failed") << "," << r.tReached << ",";
+        for (std::size_t k = 0; k < refs.size(); ++k) {
+            const Real nan = std::numeric_limits<Real>::quiet_NaN();
+            const bool has = k < r.references.size();
+            const Real h = has ? r.references[k].horizontal : nan;
+            const Real v = has ? r.references[k].vertical : nan;
+            md << " " << percent(h) << (std::isfinite(h) ? partial : "") << " | " << percent(v)
+               << (std::isfinite(v) ? partial : "") << " |";
+            csv << h << "," << v << ",";
+        }
+        md << " " << num(r.peakDx, 4) << " | " << num(r.tPeakDx, 3) << " | " << num(r.peakDy, 4)
+           << " | " << num(r.tPeakDy, 3) << " | " << num(r.wallSeconds, 1) << " | "
+           << num(r.solidShare, 2) << " | " << num(r.subStepsMean, 1) << " / " << r.subStepsMax
+           << " | " << sci(r.momentumImbalance) << " |\n";
+        csv << r.peakDx << "," << r.tPeakDx << "," << r.peakDy << "," << r.tPeakDy << ","
+            << r.wallSeconds << "," << r.solidShare << "," << r.subStepsMean << "," << r.subStepsMax
+            << "," << r.momentumImbalance << "," << r.fluidParticles << "," << r.solidParticles
+            << "," << r.steps << "\n";
     }
     if (!rows.empty())
         md << "\n"

@@ -211,9 +211,7 @@ int runLoadedCase(const fs::path& caseFile, const CaseConfig& config, const RunO
     probeFile.flush();
     finish("completed");
     std::cerr << sim->doneLine(clock.steps(), wallSeconds(), threads) << "\n";
-    if (std::isfinite(sum.erDx) || std::isfinite(sum.erDy))
-        std::cerr << "floesph: Er_d against the reference over 0-0.4 s: horizontal "
-                  << 100.0 * sum.erDx << " %, vertical " << 100.0 * sum.erDy << " %\n";
+    std::cerr << errorLines(sum.references, std::min<Real>(0.4, clock.time()));
     if (options.plots && !settings.plots.empty())
         if (!makePlots(settings.plots, settings.outDir)) return 3;
     return 0;

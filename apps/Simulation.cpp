@@ -146,16 +146,7 @@ void Simulation::buildCoupling(const CaseConfig& c, FluidSetup& fluid, SolidSetu
 }
 
 void Simulation::readReferences(const CaseConfig& c) {
-    for (const char* key : {"reference.tip_dx", "reference.tip_dy"}) {
-        if (!c.has(key)) continue;
-        const fs::path file = c.directory() / c.requiredText(key);
-        if (!fs::is_regular_file(file)) c.fail(key, "file " + file.string() + " does not exist");
-        try {
-            (std::string(key) == "reference.tip_dx" ? refDx_ : refDy_) = readSeries(file);
-        } catch (const InputError& e) {
-            c.fail(key, e.what());
-        }
-    }
+    references_ = TipReferences::fromCase(c, solidProbes_.specs());
     for (std::size_t k = 0; k < solidProbes_.specs().size(); ++k) {
         const auto kind = solidProbes_.specs()[k].kind;
         if (kind == SolidProbeSpec::Kind::TipDx && tipDxColumn_ < 0)
@@ -241,6 +232,7 @@ void Simulation::sampleProbes(Real t, std::vector<Real>& out) {
               e.fluidPot, e.fluidInt, solid_->kineticEnergy(), solid_->elasticEnergy(),
               solid_->gravityPotentialEnergy(), work_, workExternal_})
             out.push_back(v);
+        references_.record(t, solidValues_);
         if (tipDxColumn_ >= 0) {
             tipDx_.t.push_back(t);
             tipDx_.value.push_back(solidValues_[static_cast<std::size_t>(tipDxColumn_)]);
@@ -352,8 +344,7 @@ void Simulation::summarise(io::RunReport& r, RunSummary& s, Real tReached, long 
     s.subStepsMax = subStepsMax_;
     s.momentumImbalance = impulse_ > 0 ? imbalance_ / impulse_ : 0.0;
     const Real tMax = std::min<Real>(0.4, tReached);
-    if (refDx_ && !tipDx_.t.empty()) s.erDx = relativeError(tipDx_, *refDx_, tMax);
-    if (refDy_ && !tipDy_.t.empty()) s.erDy = relativeError(tipDy_, *refDy_, tMax);
+    s.references = references_.errors(tMax);
     peak(tipDx_, s.peakDx, s.tPeakDx);
     peak(tipDy_, s.peakDy, s.tPeakDy);
     r.set("solid_substeps", subStepsTotal_);
@@ -364,8 +355,7 @@ void Simulation::summarise(io::RunReport& r, RunSummary& s, Real tReached, long 
     r.set("momentum_imbalance_relative", s.momentumImbalance);
     r.set("interface_work", work_);
     r.set("external_work", workExternal_);
-    if (std::isfinite(s.erDx)) r.set("er_d_horizontal", s.erDx);
-    if (std::isfinite(s.erDy)) r.set("er_d_vertical", s.erDy);
+    references_.report(r, tMax);
     r.set("peak_tip_dx", s.peakDx);
     r.set("peak_tip_dx_time", s.tPeakDx);
     r.set("peak_tip_dy", s.peakDy);

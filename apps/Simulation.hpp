@@ -29,6 +29,7 @@
 #include "apps/SolidCase.hpp"
 #include "apps/SolidProbes.hpp"
 #include "apps/TipError.hpp"
+#include "apps/TipReferences.hpp"
 #include "apps/io/RunReport.hpp"
 #include "apps/io/SnapshotWriter.hpp"
 #include "coupling/CoupledStepper.hpp"
@@ -50,8 +51,8 @@ struct RunSummary {
     std::string scheme;
     std::string status; ///< "completed" or "failed: …"
     Real tReached = 0.0;
-    Real erDx = std::numeric_limits<Real>::quiet_NaN(); ///< Er_d of tip_dx (NaN: no reference)
-    Real erDy = std::numeric_limits<Real>::quiet_NaN();
+    /// Er_d against every reference of the case ([reference] series), the primary first.
+    std::vector<ReferenceError> references;
     Real peakDx = 0.0, tPeakDx = 0.0, peakDy = 0.0, tPeakDy = 0.0;
     double wallSeconds = 0.0;
     double solidShare = 0.0; ///< fraction of the wall time in the solid sub-steps
@@ -153,8 +154,8 @@ class Simulation {
     Real work_ = 0.0, workExternal_ = 0.0, imbalance_ = 0.0, impulse_ = 0.0;
     long long subStepsTotal_ = 0;
     int subStepsMax_ = 0;
-    // The tip series of the first tip_dx / tip_dy probes, for Er_d against the references.
-    std::optional<Series> refDx_, refDy_;
+    // The references' Er_d; the series of the first tip_dx / tip_dy probes for the peaks.
+    TipReferences references_;
     int tipDxColumn_ = -1, tipDyColumn_ = -1;
     Series tipDx_, tipDy_;
     std::vector<Real> solidValues_;

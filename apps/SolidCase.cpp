@@ -27,7 +27,12 @@ ElasticMaterial readMaterial(const CaseConfig& c) {
     if (!(nu > -1.0 && nu < 0.5))
         c.fail("solid.nu", "the Poisson ratio must lie in (-1, 0.5) (0.5 is incompressible, "
                            "which a weakly compressible solid cannot represent)");
-    return ElasticMaterial(E, nu, rho0);
+    const std::string plane = c.text("solid.plane", "strain");
+    if (plane != "strain" && plane != "stress")
+        c.fail("solid.plane", "unknown plane state; allowed: strain (epsilon_zz = 0, the "
+                              "default) | stress (sigma_zz = 0)");
+    return ElasticMaterial(E, nu, rho0,
+                           plane == "stress" ? PlaneState::Stress : PlaneState::Strain);
 }
 
 SolidParameters readParameters(const CaseConfig& c) {
@@ -135,18 +140,25 @@ Real plateOmega(const SolidSetup& s) {
     const Real H = yhi - ylo + s.dx;
     const Real k = GrayCantilever::kL / s.gray->length;
     const ElasticMaterial& m = s.material;
+    // Plate theory, E/(1 − ν²) in plane strain and E in plane stress (ElasticMaterial::
+    // bendingModulus), written out so that the plane-strain value keeps its rounding.
+    const Real poisson =
+        m.plane() == PlaneState::Strain ? 1.0 - std::pow(m.poissonRatio(), 2) : 1.0;
     return std::sqrt(m.youngsModulus() * H * H * std::pow(k, 4) /
-                     (12.0 * m.referenceDensity() * (1.0 - std::pow(m.poissonRatio(), 2))));
+                     (12.0 * m.referenceDensity() * poisson));
 }
 
 void rejectKeysOfOtherMode(const CaseConfig& c, bool solid) {
     // A key the run would ignore is a mistake in the case (a fluid block in a solid case does
     // not make a coupled run), so it is reported like an unknown key.
-    static const std::vector<std::string> fluidOnly = {"fluid.",   "geometry.",  "wavemaker.",
-                                                       "sponge.",  "dam_break.", "reference.front",
-                                                       "coupling."};
-    static const std::vector<std::string> solidOnly = {"solid.",    "initial.", "reference.tip",
-                                                       "coupling.", "mooring.", "load."};
+    // reference.series and reference.primary compare a coupled run's tip with others: in
+    // both lists, so they are reported in either single mode.
+    static const std::vector<std::string> fluidOnly = {
+        "fluid.",    "geometry.",       "wavemaker.",       "sponge.",          "dam_break.",
+        "coupling.", "reference.front", "reference.series", "reference.primary"};
+    static const std::vector<std::string> solidOnly = {
+        "solid.",   "initial.", "reference.tip",    "coupling.",
+        "mooring.", "load.",    "reference.series", "reference.primary"};
     for (const auto& [key, value] : c.flattened())
         for (const std::string& prefix : solid ? fluidOnly : solidOnly)
             if (key.rfind(prefix, 0) == 0)

@@ -45,11 +45,20 @@ Real interpolate(const Series& s, Real t) {
     return (1.0 - a) * s.value[k - 1] + a * s.value[k];
 }
 
+Real referenceOffset(const Series& reference) {
+    if (reference.t.empty()) return 0.0;
+    return std::abs(reference.t.front()) < 5e-3 ? reference.value.front() : 0.0;
+}
+
 Real relativeError(const Series& simulation, const Series& reference, Real tMax) {
-    if (simulation.t.empty() || reference.t.empty()) return std::numeric_limits<Real>::quiet_NaN();
-    const Real offset = reference.value.front();
+    return measureError(simulation, reference, tMax).value;
+}
+
+ErrorMeasure measureError(const Series& simulation, const Series& reference, Real tMax) {
+    ErrorMeasure m;
+    if (simulation.t.empty() || reference.t.empty()) return m;
+    const Real offset = referenceOffset(reference);
     Real num = 0.0, den = 0.0;
-    int used = 0;
     for (std::size_t k = 0; k < reference.t.size(); ++k) {
         const Real t = reference.t[k];
         if (t < 0.0 || t > tMax || t < simulation.t.front() || t > simulation.t.back()) continue;
@@ -57,10 +66,10 @@ Real relativeError(const Series& simulation, const Series& reference, Real tMax)
         const Real d = interpolate(simulation, t);
         num += (d - d0) * (d - d0);
         den += d0 * d0;
-        ++used;
+        ++m.samples;
     }
-    if (used == 0 || den == 0.0) return std::numeric_limits<Real>::quiet_NaN();
-    return std::sqrt(num) / std::sqrt(den);
+    if (m.samples > 0 && den > 0.0) m.value = std::sqrt(num) / std::sqrt(den);
+    return m;
 }
 
 } // namespace floe::app

@@ -4,15 +4,15 @@
     /usr/bin/python3 post/plot_gate.py tip OUTDIR
     /usr/bin/python3 post/plot_gate.py compare OUTDIR SCHEME [SCHEME ...]
 
-tip: OUTDIR/gate_tip.png, the tip_dx and tip_dy probes against the case's reference.tip_dx /
-reference.tip_dy (first value subtracted, as NUMERICS §7; the published SPH curves of Antoci et
-al. 2007 and the SPH-FEM of Yang et al. 2012 are drawn too, their first value subtracted only
-when it is sampled at t = 0 when they sit next to the experiment
-file as antoci2007_sph_tip_d?.txt and yang2012_sphfem_tip_d?.txt); and OUTDIR/energy.png, the
-energy account of the run (Z19 Fig. 6): each term's change since t = 0.
+tip: OUTDIR/gate_tip.png, the tip_dx and tip_dy probes against every reference of the case
+(run.json "references", written from the case's `reference.series` lines: each reference's file
+less the offset floesph subtracted, apps/TipReferences.hpp), with the run's Er_d against each;
+and OUTDIR/energy.png, the energy account of the run (Z19 Fig. 6): each term's change since
+t = 0. A run.json of before reference.series (keys reference.tip_dx / reference.tip_dy) is read
+as before: its file as the experiment, and the published curves found next to it.
 
 compare: OUTDIR/<scheme>/ are the runs of `floesph compare`. Writes OUTDIR/compare_tip.png (all
-schemes over the experiment, Z19 Fig. 4) and OUTDIR/compare_snapshots.png (one row per scheme,
+schemes over every reference, Z19 Fig. 4) and OUTDIR/compare_snapshots.png (one row per scheme,
 the snapshots nearest 0.04, 0.08, 0.12, 0.16 s coloured by pressure, Z19 Fig. 3).
 """
 
@@ -32,42 +32,89 @@ import floesph_post as fp
 SNAP_TIMES = (0.04, 0.08, 0.12, 0.16)
 
 
-def reference_series(run, key):
-    """(t, d - d[0]) of the case's reference file for `key`, or None."""
-    rel = run.get("case", {}).get(key)
-    if not rel:
-        return None
-    path = os.path.join(os.path.dirname(run["case_file"]), rel)
+#: Legend names of the references the gate cases ship (cases/elastic_gate/README.md).
+REFERENCE_NAMES = {
+    "experiment": "experiment (Antoci et al. 2007)",
+    "yang2012_sphfem": "Yang et al. 2012 (SPH-FEM)",
+    "antoci2007_sph": "Antoci et al. 2007 (SPH)",
+    "sphinxsys": "SPHinXsys, water 1.25 mm (dry-face corner)",
+}
+AXES = (("dx", "horizontal"), ("dy", "vertical"))
+
+
+def zero_offset(t, d):
+    """What floesph subtracts (apps/TipError.hpp, referenceOffset): the first value when it is
+    sampled within 5 ms of t = 0, else nothing."""
+    return d[0] if abs(t[0]) < 5e-3 else 0.0
+
+
+def load_series(path, offset=None):
     data = np.loadtxt(path, ndmin=2)
-    return data[:, 0], data[:, 1] - data[0, 1]
+    t, d = data[:, 0], data[:, 1]
+    return t, d - (zero_offset(t, d) if offset is None else offset)
 
 
-def extra_references(run, axis):
-    """Published curves next to the experiment file: [(label, t, d)]."""
-    rel = run.get("case", {}).get("reference.tip_dx")
-    if not rel:
+def run_references(run):
+    """[(label, primary, {"dx": (t, d), "dy": (t, d)})] of a run, the primary first."""
+    refs = run.get("references")
+    if refs:
+        out = []
+        for label, entry in refs.items():
+            curves = {}
+            for axis, word in AXES:
+                one = entry.get(word)
+                if one and os.path.isfile(one["file"]):
+                    curves[axis] = load_series(one["file"], one.get("offset_subtracted"))
+            out.append((label, bool(entry.get("primary")), curves))
+        out.sort(key=lambda r: not r[1])
+        return out
+    # run.json of before reference.series: the experiment, and published curves next to it
+    case = run.get("case", {})
+    if not case.get("reference.tip_dx"):
         return []
-    folder = os.path.dirname(os.path.join(os.path.dirname(run["case_file"]), rel))
-    out = []
-    for stem, lab in (("antoci2007_sph", "Antoci et al. 2007 (SPH)"),
-                      ("yang2012_sphfem", "Yang et al. 2012 (SPH-FEM)")):
-        path = os.path.join(folder, f"{stem}_tip_{axis}.txt")
-        if os.path.isfile(path):
-            d = np.loadtxt(path, ndmin=2)
-            # The first value is a zero offset only when it is sampled at t = 0 (Yang's dx
-            # curve starts at 0.014 s with a real 1.3 mm); post/tip_error.py does the same.
-            zero = d[0, 1] if abs(d[0, 0]) < 5e-3 else 0.0
-            out.append((lab, d[:, 0], d[:, 1] - zero))
+    here = os.path.dirname(run["case_file"])
+    curves = {}
+    for axis, _ in AXES:
+        rel = case.get(f"reference.tip_{axis}")
+        if rel:
+            data = np.loadtxt(os.path.join(here, rel), ndmin=2)
+            # the floesph of those runs always subtracted the first value
+            curves[axis] = (data[:, 0], data[:, 1] - data[0, 1])
+    out = [("experiment", True, curves)]
+    folder = os.path.dirname(os.path.join(here, case["reference.tip_dx"]))
+    for stem in ("yang2012_sphfem", "antoci2007_sph"):
+        extra = {a: load_series(os.path.join(folder, f"{stem}_tip_{a}.txt")) for a, _ in AXES
+                 if os.path.isfile(os.path.join(folder, f"{stem}_tip_{a}.txt"))}
+        if extra:
+            out.append((stem, False, extra))
+    return out
+
+
+def reference_errors(run):
+    """{label: {"dx": Er_d, "dy": Er_d}} from run.json (None where absent)."""
+    out = {}
+    for label, _, _ in run_references(run):
+        out[label] = {axis: run.get(f"er_d_{word}_{label}") for axis, word in AXES}
+    if not run.get("references") and out:  # the older run.json's one unlabelled pair
+        out["experiment"] = {"dx": run.get("er_d_horizontal"), "dy": run.get("er_d_vertical")}
     return out
 
 
 def tip_axes(axes, run):
-    for ax, axis in zip(axes, ("dx", "dy")):
-        ref = reference_series(run, f"reference.tip_{axis}")
-        for lab, t, d in extra_references(run, axis):
-            ax.plot(t, d, ":", lw=1.0, label=lab)
-        if ref is not None:
-            ax.plot(ref[0], ref[1], "ko", ms=5, label="experiment (Antoci et al. 2007)")
+    styles = iter([":", "-.", "--", (0, (1, 3)), (0, (5, 2, 1, 2))])
+    for label, primary, curves in run_references(run):
+        name = REFERENCE_NAMES.get(label, label) + (" [primary]" if primary else "")
+        style = None if label == "experiment" else next(styles, ":")
+        for ax, (axis, _) in zip(axes, AXES):
+            if axis not in curves:
+                continue
+            t, d = curves[axis]
+            if style is None:
+                ax.plot(t, d, "ko", ms=5, label=name)
+            else:
+                ax.plot(t, d, linestyle=style, color="0.35" if not primary else "k",
+                        lw=1.6 if primary else 1.0, label=name)
+    for ax, (axis, _) in zip(axes, AXES):
         ax.set_xlabel("t [s]")
         ax.set_ylabel(f"tip {axis} [m]")
         ax.set_xlim(0, 0.4)
@@ -79,11 +126,13 @@ def plot_tip(outdir):
     probes = fp.read_probes(outdir)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     tip_axes(axes, run)
-    er = {"dx": run.get("er_d_horizontal"), "dy": run.get("er_d_vertical")}
-    for ax, axis in zip(axes, ("dx", "dy")):
+    errors = reference_errors(run)
+    for ax, (axis, _) in zip(axes, AXES):
+        parts = [f"{label} {100 * er[axis]:.1f} %" for label, er in errors.items()
+                 if er.get(axis) is not None]
         lab = f"FloeSPH {run.get('scheme', '')}"
-        if er[axis] is not None:
-            lab += f" (Er_d {100 * er[axis]:.1f} %)"
+        if parts:
+            lab += " (Er_d vs " + ", ".join(parts) + ")"
         ax.plot(probes["t"], probes[f"tip_{axis}"], "b-", lw=1.5, label=lab)
         ax.legend(fontsize="small")
     fig.suptitle(f"{run['case'].get('case.title', '')}: dx = {run['case'].get('case.dx')} m, "

@@ -1,16 +1,19 @@
 #!/usr/bin/python3
 """Er_d of a coupled run's tip probes against any reference curve (NUMERICS §7).
 
-    /usr/bin/python3 post/tip_error.py OUTDIR REF_DX REF_DY [--t-max 0.4] [--offset auto|always|never]
+    /usr/bin/python3 post/tip_error.py OUTDIR [REF_DX REF_DY] [--t-max 0.4] [--offset auto|always|never]
 
 OUTDIR holds the run's probes.csv (columns tip_dx, tip_dy); REF_DX / REF_DY are "time value"
 files. Er_d = sqrt(sum (d(t_k) - d0_k)^2) / sqrt(sum d0_k^2) over the reference samples t_k in
 [0, t_max] that the run covers, d(t_k) interpolated linearly, as `floesph` computes it against
-the case's experiment. `floesph` subtracts the reference's first value (the experiment's zero);
-that is right for a curve whose first sample is at t = 0 but not for one that starts later
-with a real displacement (Yang et al. 2012's dx curve starts at 0.014 s at 1.3 mm), so
---offset auto (the default) subtracts it only when the first sample lies within 5 ms of t = 0.
-Prints one line per axis.
+each reference of the case. --offset auto (the default) subtracts a reference's first value
+only when it is sampled within 5 ms of t = 0, as `floesph` does (apps/TipError.hpp): the
+experiment's first sample is a digitisation offset, but Yang et al. 2012's dx curve starts at
+0.014 s with a real 1.3 mm. Prints one line per axis.
+
+Without REF_DX / REF_DY: every reference of the run (run.json "references", from the case's
+reference.series lines), each against the probe it names, one line per probe and reference;
+with --offset auto and t_max 0.4 the figures are floesph's own er_d_* of run.json.
 """
 
 import argparse
@@ -45,18 +48,46 @@ def relative_error(ts, ds, tr, dr, t_max):
     return float(np.sqrt(np.sum((d - dr[use]) ** 2)) / den), int(use.sum())
 
 
+def case_references(outdir):
+    """[(probe, label, file)] of the run's run.json, the primary reference first."""
+    try:
+        run = fp.read_run(outdir)
+    except fp.PostError as e:
+        fp.fail(str(e))
+    refs = run.get("references")
+    if not refs:
+        fp.fail(f"{outdir}/run.json lists no references (a case without reference.series, or "
+                "a run of before it): give REF_DX and REF_DY")
+    out = []
+    for label, entry in sorted(refs.items(), key=lambda kv: not kv[1].get("primary")):
+        for word in ("horizontal", "vertical"):
+            if word in entry:
+                out.append((entry[word]["probe"], label, entry[word]["file"]))
+    return out
+
+
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("outdir")
-    p.add_argument("ref_dx")
-    p.add_argument("ref_dy")
+    p.add_argument("ref_dx", nargs="?")
+    p.add_argument("ref_dy", nargs="?")
     p.add_argument("--t-max", type=float, default=0.4)
     p.add_argument("--offset", choices=("auto", "always", "never"), default="auto")
     a = p.parse_args(argv)
+    if (a.ref_dx is None) != (a.ref_dy is None):
+        fp.fail("give both REF_DX and REF_DY, or neither (the run's own references)")
     try:
         probes = fp.read_probes(a.outdir)
     except fp.PostError as e:
         fp.fail(str(e))
+    if a.ref_dx is None:
+        for probe, label, ref in case_references(a.outdir):
+            if probe not in probes:
+                fp.fail(f"{a.outdir}: no {probe} probe")
+            tr, dr = reference(ref, a.offset)
+            er, n = relative_error(probes["t"], probes[probe], tr, dr, a.t_max)
+            print(f"{probe} vs {label}: Er_d = {100.0 * er:.2f} % over {n} samples of {ref}")
+        return
     for axis, ref in (("tip_dx", a.ref_dx), ("tip_dy", a.ref_dy)):
         if axis not in probes:
             fp.fail(f"{a.outdir}: no {axis} probe")

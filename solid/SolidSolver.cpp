@@ -36,8 +36,7 @@ SolidSolver::SolidSolver(SolidParticles particles, const ElasticMaterial& materi
                          const SolidParameters& parameters)
     : p_(std::move(particles)), material_(material), params_((parameters.validate(), parameters)),
       dx_(checkedSpacing(spacing)), kernel_(params_.kappa * dx_),
-      c_(chooseSoundSpeed(material_, params_.soundSpeed)),
-      hooke_(material_.shearModulus(), material_.bulkModulus()),
+      c_(chooseSoundSpeed(material_, params_.soundSpeed)), hooke_(material_),
       artStress_(params_.artificialStressEpsilon, params_.artificialStressExponent,
                  kernel_.W(dx_)) {
     p_.checkConsistent();
@@ -167,7 +166,8 @@ void SolidSolver::prepareParticle(std::size_t i) {
         sfdi_.invert(SfdiGradient::momentMatrix(i, p_.position, list_.of(i), kernel_),
                      momentInverse_[i]);
     if (params_.momentumForm == MomentumForm::TotalLagrangian) {
-        // First Piola–Kirchhoff stress P = J σ F⁻ᵀ (in-plane; plane strain F_zz = 1).
+        // First Piola–Kirchhoff stress P = J σ F⁻ᵀ (in-plane; plane strain F_zz = 1; plane
+        // stress takes F_zz = 1 too, the small-strain reading of HookeJaumann.hpp).
         const Mat F = deformationGradient(i, p_.position);
         deformation_[i] = F;
         stressPK1_[i] = F.determinant() * p_.stress[i] * F.inverse().transpose();

@@ -5,10 +5,12 @@
 
 #include "FloesphRunner.hpp"
 #include "TempDir.hpp"
+#include "apps/TipError.hpp"
 #include "coupling/SchemeTable.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -84,17 +86,144 @@ TEST(CoupledCli, SolidOverlappingAWallIsRejected) {
     expectInputError(run("run " + f.string()), out, {"case.ini:17", "solid.plate", "overlaps"});
 }
 
-TEST(CoupledCli, MissingOrMalformedReferenceIsRejected) {
+namespace {
+
+/// tinyGate with a [reference] section of `lines` (from line 27 on) before [output].
+std::string withReferences(const fs::path& out, const std::string& lines) {
+    std::string text = tinyGate(out);
+    replace(text, "[output]\n", "[reference]\n" + lines + "[output]\n");
+    return text;
+}
+
+/// Two synthetic references over the tiny gate's 2 ms: "aa" on both tip probes, "bb" on tip_dx.
+void writeReferenceFiles(const fs::path& dir) {
+    std::ofstream(dir / "aa_dx.txt") << "# t dx\n0 0\n0.001 0.0001\n0.002 0.0002\n";
+    std::ofstream(dir / "aa_dy.txt") << "0 0\n0.001 -0.00002\n0.002 -0.00001\n";
+    std::ofstream(dir / "bb_dx.txt") << "0.0005 0.00001\n0.0015 0.00003\n";
+}
+const char* kTwoReferences = "primary = aa\n"
+                             "series = aa tip_dx aa_dx.txt\n"
+                             "series = aa tip_dy aa_dy.txt\n"
+                             "series = bb tip_dx bb_dx.txt\n";
+
+} // namespace
+
+TEST(CoupledCli, BadReferenceSeriesAreRejectedNamingLineKeyAndFile) {
     floe::test::TempDir tmp;
     const fs::path out = tmp.path() / "out";
+    writeReferenceFiles(tmp.path());
+    auto check = [&](const std::string& lines, std::initializer_list<const char*> words,
+                     const std::string& extra = "") {
+        SCOPED_TRACE(lines + extra);
+        const auto f = writeCase(tmp.path(), withReferences(out, lines));
+        expectInputError(run("run " + f.string() + extra), out, words);
+    };
+    // a missing file, a file with an unreadable line (its own line named)
+    check("series = aa tip_dx nosuch.txt\n", {"case.ini:27", "reference.series", "nosuch.txt"});
+    std::ofstream(tmp.path() / "bad.txt") << "0.0 0.0\n0.1 x\n";
+    check("series = aa tip_dx bad.txt\n",
+          {"case.ini:27", "reference.series", "bad.txt:2", "two numbers"});
+    // a reference with no tip probe of its name (speed is a max_speed probe)
+    check("series = aa tip_dz aa_dx.txt\n",
+          {"case.ini:27", "reference.series", "'tip_dz'", "tip_dx, tip_dy"});
+    check("series = aa speed aa_dx.txt\n", {"case.ini:27", "'speed'", "tip_dx, tip_dy"});
+    // one label twice on one axis; a label that cannot name a column; too few words
+    check("series = aa tip_dx aa_dx.txt\nseries = aa tip_dx bb_dx.txt\n",
+          {"case.ini:28", "'aa'", "horizontal", "case.ini:27"});
+    check("series = Aa-1 tip_dx aa_dx.txt\n", {"case.ini:27", "label 'Aa-1'", "lower-case"});
+    check("series = aa tip_dx\n", {"case.ini:27", "LABEL PROBE FILE"});
+    // a primary label no series has; the keys of the one-reference syntax that this replaced
+    check(std::string(kTwoReferences) + "", {"command line", "reference.primary", "cc", "aa bb"},
+          " --reference.primary=cc");
+    check("tip_dx = aa_dx.txt\n", {"case.ini:27", "reference.tip_dx", "reference.series"});
+    // the override of a repeatable key replaces the file's lines, and is checked the same way
+    check(kTwoReferences, {"command line", "reference.series", "nosuch.txt"},
+          " '--reference.series=aa tip_dx nosuch.txt'");
+}
+
+TEST(CoupledCli, SolidPlaneSetsTheLawAndTheTimeStepAndMisspellingsAreRejected) {
+    floe::test::TempDir tmp;
+    const fs::path out = tmp.path() / "out";
+    // The solid's sound speed follows the plane state: √(K/ρ) in plane strain, √(K_c/ρ) with
+    // K_c = Eν/(1 − ν²) + 2G/3 in plane stress (E = 1 MPa, ν = 0.4, ρ = 1100 in tinyGate).
+    auto soundSpeed = [&](const std::string& plane) {
+        const auto f = writeCase(tmp.path(), tinyGate(out));
+        const Result r = run("run " + f.string() + " --no-progress --no-plots --case.t_end=0.0005" +
+                             " --solid.plane=" + plane);
+        EXPECT_EQ(r.code, 0) << r.output;
+        std::stringstream json;
+        json << std::ifstream(out / "run.json").rdbuf();
+        const std::string j = json.str();
+        const auto at = j.find("\"solid_sound_speed\": ");
+        EXPECT_NE(at, std::string::npos) << j;
+        fs::remove_all(out);
+        return at == std::string::npos ? 0.0 : std::stod(j.substr(at + 21));
+    };
+    const double E = 1e6, nu = 0.4, rho = 1100, G = E / (2 * (1 + nu));
+    EXPECT_NEAR(soundSpeed("strain"), std::sqrt(E / (3 * (1 - 2 * nu)) / rho), 1e-9);
+    EXPECT_NEAR(soundSpeed("stress"), std::sqrt((E * nu / (1 - nu * nu) + 2 * G / 3) / rho), 1e-9);
+
     std::string text = tinyGate(out);
-    replace(text, "[output]\n", "[reference]\ntip_dx = nosuch.txt\n[output]\n");
+    replace(text, "nu = 0.4\n", "nu = 0.4\nplane = strian\n");
     const auto f = writeCase(tmp.path(), text);
     expectInputError(run("run " + f.string()), out,
-                     {"case.ini:27", "reference.tip_dx", "nosuch.txt"});
-    std::ofstream(tmp.path() / "bad.txt") << "0.0 0.0\n0.1 x\n";
-    expectInputError(run("run " + f.string() + " --reference.tip_dx=bad.txt"), out,
-                     {"reference.tip_dx", "bad.txt:2"});
+                     {"case.ini:16", "solid.plane", "strian", "allowed: strain", "stress"});
+    const auto g = writeCase(tmp.path(), tinyGate(out));
+    expectInputError(run("run " + g.string() + " --solid.plane=plane_stress"), out,
+                     {"command line", "solid.plane", "plane_stress"});
+}
+
+TEST(CoupledCli, TinyGateReportsTheErrorAgainstEveryReference) {
+    floe::test::TempDir tmp;
+    const fs::path out = tmp.path() / "out";
+    writeReferenceFiles(tmp.path());
+    const auto f = writeCase(tmp.path(), withReferences(out, kTwoReferences));
+    const Result r = run("run " + f.string() + " --no-progress --no-plots");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("against aa (primary): horizontal "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("against bb: horizontal "), std::string::npos) << r.output;
+
+    // Every probe/reference pair's Er_d, recomputed here from probes.csv and the files.
+    std::ifstream probes(out / "probes.csv");
+    std::string line;
+    std::getline(probes, line);
+    ASSERT_EQ(line.rfind("t,speed,tip_dx,tip_dy,", 0), 0u) << line;
+    floe::app::Series dx, dy;
+    while (std::getline(probes, line)) {
+        std::vector<double> v;
+        std::istringstream cols(line);
+        for (std::string c; std::getline(cols, c, ',');)
+            v.push_back(std::stod(c));
+        if (v.size() < 4) continue;
+        dx.t.push_back(v[0]);
+        dx.value.push_back(v[2]);
+        dy.t.push_back(v[0]);
+        dy.value.push_back(v[3]);
+    }
+    std::stringstream json;
+    json << std::ifstream(out / "run.json").rdbuf();
+    const std::string j = json.str();
+    auto number = [&](const std::string& key) {
+        const auto at = j.find("\"" + key + "\": ");
+        EXPECT_NE(at, std::string::npos) << key << " in " << j;
+        return at == std::string::npos ? -1.0 : std::stod(j.substr(at + key.size() + 4));
+    };
+    const double tMax = 0.002;
+    const auto expectEr = [&](const std::string& key, const floe::app::Series& sim,
+                              const char* file) {
+        const double want =
+            floe::app::relativeError(sim, floe::app::readSeries(tmp.path() / file), tMax);
+        ASSERT_TRUE(std::isfinite(want)) << key;
+        EXPECT_GT(want, 0.0) << key;
+        EXPECT_NEAR(number(key), want, 1e-12 * want) << key;
+    };
+    expectEr("er_d_horizontal_aa", dx, "aa_dx.txt");
+    expectEr("er_d_vertical_aa", dy, "aa_dy.txt");
+    expectEr("er_d_horizontal_bb", dx, "bb_dx.txt");
+    EXPECT_EQ(j.find("er_d_vertical_bb"), std::string::npos) << "bb has no vertical series";
+    EXPECT_NE(j.find("\"reference_primary\": \"aa\""), std::string::npos) << j;
+    EXPECT_NE(j.find("\"samples_compared\": 3"), std::string::npos) << j;
+    EXPECT_EQ(j.find("\"er_d_horizontal\""), std::string::npos) << "unlabelled key gone";
 }
 
 TEST(CoupledCli, SchemeConstantsOutOfRangeAreRejected) {
@@ -153,7 +282,8 @@ TEST(CoupledCli, TinyGateRunsAndWritesTheEnergyAccount) {
 TEST(CoupledCli, CompareRejectsUnknownSchemesAndWritesItsTable) {
     floe::test::TempDir tmp;
     const fs::path out = tmp.path() / "out";
-    const auto f = writeCase(tmp.path(), tinyGate(out));
+    writeReferenceFiles(tmp.path());
+    const auto f = writeCase(tmp.path(), withReferences(out, kTwoReferences));
     const Result bad = run("compare " + f.string() + " --schemes zhang2019,nosuch");
     EXPECT_EQ(bad.code, 2) << bad.output;
     EXPECT_NE(bad.output.find("nosuch"), std::string::npos) << bad.output;
@@ -165,5 +295,28 @@ TEST(CoupledCli, CompareRejectsUnknownSchemesAndWritesItsTable) {
     md << std::ifstream(out / "comparison.md").rdbuf();
     EXPECT_NE(md.str().find("| zhang2019 | completed |"), std::string::npos) << md.str();
     EXPECT_NE(md.str().find("coupling.two_sided_dummies = true"), std::string::npos) << md.str();
-    EXPECT_TRUE(fs::exists(out / "comparison.csv"));
+    // one Er_d column pair per reference, the primary first, named after its label
+    EXPECT_NE(
+        md.str().find("| Er_d dx aa [%] | Er_d dy aa [%] | Er_d dx bb [%] | Er_d dy bb [%] |"),
+        std::string::npos)
+        << md.str();
+    EXPECT_NE(md.str().find("(primary: aa)"), std::string::npos) << md.str();
+    std::ifstream csv(out / "comparison.csv");
+    std::string header, row;
+    std::getline(csv, header);
+    std::getline(csv, row);
+    EXPECT_EQ(header, "scheme,status,t_reached,er_d_horizontal_aa,er_d_vertical_aa,"
+                      "er_d_horizontal_bb,er_d_vertical_bb,peak_dx,t_peak_dx,peak_dy,t_peak_dy,"
+                      "wall_seconds,solid_share,substeps_mean,substeps_max,momentum_imbalance,"
+                      "fluid_particles,solid_particles,steps");
+    // bb has no vertical series: its column is there, empty of a number
+    std::vector<std::string> cells;
+    std::istringstream cols(row);
+    for (std::string c; std::getline(cols, c, ',');)
+        cells.push_back(c);
+    ASSERT_EQ(cells.size(), 19u) << row;
+    EXPECT_EQ(cells[0], "zhang2019");
+    EXPECT_GT(std::stod(cells[3]), 0.0) << row;
+    EXPECT_GT(std::stod(cells[5]), 0.0) << row;
+    EXPECT_EQ(cells[6], "nan") << row;
 }

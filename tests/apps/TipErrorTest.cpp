@@ -29,6 +29,20 @@ TEST(TipError, OnlySamplesWithinTheWindowAndTheSimulationCount) {
     EXPECT_TRUE(std::isnan(relativeError(Series{}, ref, 0.4)));
 }
 
+TEST(TipError, TheFirstValueIsAnOffsetOnlyWhenSampledNearTheStart) {
+    // Sampled within 5 ms of t = 0 (the experiment's first sample is at 2.4 ms): subtracted.
+    const Series early{{0.004, 0.1, 0.2}, {0.5, 0.6, 0.9}};
+    EXPECT_EQ(referenceOffset(early), 0.5);
+    // Later (Yang et al. 2012's dx curve starts at 0.014 s at 1.3 mm): a real displacement.
+    const Series late{{0.014, 0.1, 0.2}, {0.0013, 0.6, 0.9}};
+    EXPECT_EQ(referenceOffset(late), 0.0);
+    const Series sim{{0.0, 0.3}, {0.0, 3.0}}; // d = 10 t
+    EXPECT_NEAR(relativeError(sim, Series{{0.014, 0.1, 0.2}, {0.14, 1.0, 2.0}}, 0.4), 0.0, 1e-14);
+    const ErrorMeasure m = measureError(sim, late, 0.15);
+    EXPECT_EQ(m.samples, 2);
+    EXPECT_TRUE(std::isnan(measureError(Series{}, late, 0.4).value));
+}
+
 TEST(TipError, MalformedFilesNameTheLine) {
     floe::test::TempDir tmp;
     const auto f = tmp.path() / "ref.txt";
