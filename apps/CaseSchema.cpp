@@ -133,8 +133,8 @@ const std::vector<KeySpec>& caseSchema() {
          "tip_vs_reference plot"},
         {"reference.front", false, "reference front data (T, Z/a), relative to the case file"},
         {"reference.series", true,
-         "coupled mode: LABEL PROBE FILE, one reference solution's series for one tip probe "
-         "(repeatable): LABEL names the reference (lower-case letters, digits, '_'; e.g. "
+         "coupled mode: LABEL PROBE FILE, one reference solution's series for one tip probe: "
+         "LABEL names the reference (lower-case letters, digits, '_'; e.g. "
          "experiment, yang2012_sphfem) and the Er_d entries er_d_horizontal_LABEL / "
          "er_d_vertical_LABEL of run.json and comparison.csv; PROBE a tip_dx (horizontal) or "
          "tip_dy (vertical) probe of the case; FILE 'time value' per line, relative to the case "

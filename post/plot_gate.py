@@ -130,13 +130,13 @@ def plot_tip(outdir):
     for ax, (axis, _) in zip(axes, AXES):
         parts = [f"{label} {100 * er[axis]:.1f} %" for label, er in errors.items()
                  if er.get(axis) is not None]
-        lab = f"FloeSPH {run.get('scheme', '')}"
         if parts:
-            lab += " (Er_d vs " + ", ".join(parts) + ")"
-        ax.plot(probes["t"], probes[f"tip_{axis}"], "b-", lw=1.5, label=lab)
+            ax.set_title("Er_d against " + ", ".join(parts), fontsize="small")
+        ax.plot(probes["t"], probes[f"tip_{axis}"], "b-", lw=1.5,
+                label=f"FloeSPH {run.get('scheme', '')}")
         ax.legend(fontsize="small")
-    fig.suptitle(f"{run['case'].get('case.title', '')}: dx = {run['case'].get('case.dx')} m, "
-                 f"solid dx = {run['case'].get('solid.dx', run['case'].get('case.dx'))} m")
+    fig.suptitle(f"{run['case'].get('case.title', '')}\ndx = {run['case'].get('case.dx')} m, "
+                 f"solid dx = {run['case'].get('solid.dx', run['case'].get('case.dx'))} m", y=1.04)
     out = os.path.join(outdir, "gate_tip.png")
     fig.savefig(out, dpi=150, bbox_inches="tight")
     print(out)
