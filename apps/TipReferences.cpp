@@ -88,7 +88,7 @@ TipReferences TipReferences::fromCase(const CaseConfig& c,
         ref.offset = referenceOffset(ref.series);
         if (std::find(r.labels_.begin(), r.labels_.end(), ref.label) == r.labels_.end())
             r.labels_.push_back(ref.label);
-        r.recorded_[ref.column];
+        r.recorded_[ref.column]; // the probe's samples are kept from the run's start
         r.series_.push_back(std::move(ref));
     }
     if (c.has(kPrimary)) {

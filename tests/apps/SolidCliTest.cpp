@@ -180,6 +180,18 @@ TEST(SolidCli, FluidKeyInSolidCaseIsRejected) {
     expectInputError(run("run " + f.string()), out, {"case.ini:6", "fluid.rho0", "solid mode"});
 }
 
+TEST(SolidCli, ReferenceSeriesOfACoupledCaseAreRejectedInSolidMode) {
+    // The Er_d of reference.series is a coupled run's (the tip series the coupling records): in
+    // a solid case the lines would be ignored, so they are reported instead.
+    floe::test::TempDir tmp;
+    const fs::path out = tmp.path() / "out";
+    std::string text = tinyPlate(out);
+    replace(text, "[output]\n", "[reference]\nseries = exp tip_dx ref.txt\n[output]\n");
+    const auto f = writeCase(tmp.path(), text);
+    expectInputError(run("run " + f.string()), out,
+                     {"case.ini:19", "reference.series", "solid mode"});
+}
+
 TEST(SolidCli, BlowUpStopsWithExitOneAndKeepsSnapshots) {
     floe::test::TempDir tmp;
     const fs::path out = tmp.path() / "out";
