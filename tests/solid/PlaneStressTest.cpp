@@ -102,9 +102,11 @@ BarResult pullBar(PlaneState plane, Real sigma0) {
         s.step(dt, force);
     }
     // Strains: least-squares slopes of u_x over X and of u_y over Y across the middle third
-    // (14 columns: an odd–even pattern of the particles, which the SFDI strain does not see and
-    // the end loads excite slightly, averages out; two single columns of opposite parity read
-    // ε_xx 2.8 % high). Stresses averaged over the same particles.
+    // (14 columns). The end loads leave an odd–even (hourglass) pattern in u_x that the SFDI
+    // strain does not see: ±0.9 µm from column to column against a mean step of 5 µm
+    // (measured; SolidParameters::hourglassStiffness = 0.1 cuts it 20-fold), so two single
+    // columns of opposite parity read ε_xx 2.8 % high, while the fit over an even number of
+    // columns averages it out. Stresses averaged over the same particles.
     BarResult r;
     Real sx = 0, sy = 0, sxx = 0, syy = 0, sux = 0, suy = 0, sxux = 0, syuy = 0;
     int nMid = 0;
