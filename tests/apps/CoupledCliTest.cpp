@@ -139,6 +139,15 @@ TEST(CoupledCli, BadReferenceSeriesAreRejectedNamingLineKeyAndFile) {
     // the override of a repeatable key replaces the file's lines, and is checked the same way
     check(kTwoReferences, {"command line", "reference.series", "nosuch.txt"},
           " '--reference.series=aa tip_dx nosuch.txt'");
+    // compare checks them before its first run (after naming that run's scheme): exit 2,
+    // nothing written
+    const auto f = writeCase(tmp.path(), withReferences(out, "series = aa tip_dx nosuch.txt\n"));
+    const Result r = run("compare " + f.string() + " --schemes zhang2019,he2017");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("case.ini:27: reference.series = 'aa tip_dx nosuch.txt'"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(CoupledCli, SolidPlaneSetsTheLawAndTheTimeStepAndMisspellingsAreRejected) {
