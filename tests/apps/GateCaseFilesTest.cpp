@@ -25,8 +25,11 @@ TEST(GateCaseFiles, TheSoftGateDiffersFromTheCaseOnlyInItsMaterialAndReferences)
         ASSERT_TRUE(soft.count(key)) << key << " missing from soft.ini";
         EXPECT_EQ(soft.at(key), value) << key;
     }
-    for (const auto& [key, value] : soft)
-        if (!own.count(key)) EXPECT_TRUE(gate.count(key)) << key << " only in soft.ini";
+    for (const auto& [key, value] : soft) {
+        if (!own.count(key)) {
+            EXPECT_TRUE(gate.count(key)) << key << " only in soft.ini";
+        }
+    }
     EXPECT_GT(compared, 20u);
 
     // The material of issue 14 (SPHinXsys test_2d_elastic_gate), the density shared.
