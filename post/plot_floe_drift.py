@@ -36,14 +36,14 @@ import plot_floe_kinematics as kin  # noqa: E402
 from theory import linear_floe as lf  # noqa: E402
 
 
-def gather(runs, periods=5, incident="stokes", incident_run=None, names=None):
+def gather(runs, periods=5, incident="stokes", incident_run=None, names=None, t_end=None):
     """[dict of plot_floe_kinematics.analyse] for every run, sorted by ka."""
     out = []
     for spec in runs:
         run, _, own = spec.partition(":")
         if own and incident == "stokes":
             raise fa.PostError(f"{spec}: a paired no-floe run needs --incident-gauge NAME")
-        out.append(kin.analyse(run, periods, incident, own or incident_run, names))
+        out.append(kin.analyse(run, periods, incident, own or incident_run, names, t_end))
     return sorted(out, key=lambda r: r["ka"])
 
 
@@ -100,7 +100,7 @@ def main(argv=None):
                 if not os.path.isdir(r):
                     raise fa.PostError(f"no output folder {r}")
         results = gather(args.runs, args.periods, kin.incident_choice(args), args.incident_run,
-                         {"surge": args.surge, "heave": args.heave, "pitch": args.pitch})
+                         {"surge": args.surge, "heave": args.heave, "pitch": args.pitch}, args.end)
         png, rows = write_outputs(results, args.out)
     except (fa.PostError, OSError, KeyError, ValueError) as e:
         fp.fail(str(e))

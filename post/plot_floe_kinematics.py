@@ -3,7 +3,7 @@
 (Z19 §5.2, Figs. 13-14).
 
     /usr/bin/python3 post/plot_floe_kinematics.py OUTDIR [--periods 5]
-        [--incident stokes|GAUGE] [--incident-run OTHER_OUTDIR] [--incident-gauge GAUGE]
+        [--incident stokes|GAUGE] [--incident-run OTHER_OUTDIR] [--incident-gauge GAUGE] [--end T]
         [--surge surge] [--heave heave] [--pitch pitch] [--strict]
 
 Reads OUTDIR/probes.csv (t, surge, heave [m, displacement of the floe's mass centroid], pitch
@@ -19,6 +19,7 @@ incident amplitude is (--incident)
                      --incident-run (the same tank without the floe), or of this run when no
                      --incident-run is given (--incident-gauge GAUGE is the same as --incident
                      GAUGE).
+--end T analyses the N periods ending at T instead of the record's last ones.
 Drift velocity = the surge trend's slope / the celerity c. Also reported (NUMERICS §6): the
 mean of (successive surge peak displacement) / (time between them) over the window.
 
@@ -88,8 +89,9 @@ def peak_drift(t, x, period):
     return float(np.mean(np.diff(pk[:, 1]) / np.diff(pk[:, 0])))
 
 
-def analyse(outdir, periods=5, incident="stokes", incident_run=None, names=None):
-    """Fits, RAOs, drift and the theory of the run in outdir. Returns a dict."""
+def analyse(outdir, periods=5, incident="stokes", incident_run=None, names=None, t_end=None):
+    """Fits, RAOs, drift and the theory of the run in outdir over the `periods` whole periods
+    ending at t_end (default: the record's end). Returns a dict."""
     names = {"surge": "surge", "heave": "heave", "pitch": "pitch", **(names or {})}
     if periods < 1:
         raise fa.PostError("--periods must be >= 1")
@@ -103,7 +105,7 @@ def analyse(outdir, periods=5, incident="stokes", incident_run=None, names=None)
                                f"{', '.join(probes)}")
     T, omega, k, d, c = (float(wave[q]) for q in ("period", "omega", "wavenumber", "depth", "celerity"))
     t = probes["t"]
-    t0, t1, mask = fa.last_periods(t, T, periods)
+    t0, t1, mask = fa.last_periods(t, T, periods, t_end)
     tw = t[mask]
     fits = {
         "surge": fa.harmonic_fit(tw, probes[names["surge"]][mask], omega, trend=True),
@@ -210,6 +212,9 @@ def add_incident_arguments(ap, probe_names=True):
                     help="elevation gauge for the incident amplitude (same as --incident GAUGE)")
     ap.add_argument("--incident-run", default=None,
                     help="output folder of the tank without the floe, holding the gauge")
+    ap.add_argument("--end", type=float, default=None,
+                    help="end of the analysed window [s] (default: the record's end); e.g. to "
+                         "measure before a tank's return flow reaches the floe")
     if probe_names:
         ap.add_argument("--surge", default="surge", help="surge probe name (default surge)")
         ap.add_argument("--heave", default="heave", help="heave probe name (default heave)")
@@ -234,7 +239,7 @@ def main(argv=None):
         if not os.path.isdir(args.outdir):
             raise fa.PostError(f"no output folder {args.outdir}")
         r = analyse(args.outdir, args.periods, incident_choice(args), args.incident_run,
-                    {"surge": args.surge, "heave": args.heave, "pitch": args.pitch})
+                    {"surge": args.surge, "heave": args.heave, "pitch": args.pitch}, args.end)
         png = write_outputs(r, args.outdir)
     except (fa.PostError, OSError, KeyError, ValueError) as e:
         fp.fail(str(e))

@@ -10,6 +10,7 @@ import unittest
 import numpy as np
 
 import floe_analysis as fa
+import floesph_post as fp
 import plot_floe_drift
 import plot_floe_flexure
 import plot_floe_kinematics
@@ -99,6 +100,24 @@ class KinematicsTest(TempDirTest):
         self.assertIn("PASS", text)
         for name in ("floe_kinematics.png", "floe_kinematics_errors.md", "floe_kinematics_errors.csv"):
             self.assertTrue(os.path.isfile(os.path.join(folder, name)), name)
+
+    def test_window_ending_earlier(self):
+        # the drift reverses at t = 5 s: the last 5 periods (5.6-9.6 s) see the late one, the 5
+        # ending at 5 s the early one
+        folder = os.path.join(self.tmp, "late")
+        wave, U = self.make_run(folder, drift=1.0)
+        cols = fp.read_probes(folder)
+        t = cols["t"]
+        cols["surge"] = cols["surge"] + np.where(t > 5.0, -2.0 * U * (t - 5.0), 0.0)
+        syn.write_probes(folder, cols)
+        late = plot_floe_kinematics.analyse(folder, 5)
+        early = plot_floe_kinematics.analyse(folder, 5, t_end=5.0)
+        self.assertAlmostEqual(early["drift_ratio"], 1.0, places=8)
+        self.assertAlmostEqual(late["drift_ratio"], -1.0, places=8)
+        self.assertAlmostEqual(early["t_end"], 5.0, places=12)
+        rc, text = quiet(plot_floe_kinematics.main, [folder, "--end", "5"])
+        self.assertEqual(rc, 0, text)
+        self.assertIn("window t = 1-5 s", text)
 
     def test_misses_are_reported(self):
         folder = os.path.join(self.tmp, "bad")
