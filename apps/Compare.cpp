@@ -102,9 +102,11 @@ int compareSchemes(const fs::path& caseFile, const std::vector<std::string>& ove
         std::cerr << "floesph compare: scheme " << name << "\n";
         RunOptions o = options;
         o.plots = false;
+        o.overrides = ov;
         RunSummary s;
         const int rc = runLoadedCase(caseFile, config, o, &s);
-        if (rc == 2) return 2; // bad input: the first scheme's check failed, nothing is kept
+        if (rc == 2) return 2;   // bad input: the first scheme's check failed, nothing is kept
+        if (rc > 128) return rc; // interrupted: the scheme's run.json says how to resume it
         if (rc == 1) anyFailed = true;
         rows.push_back(s);
     }

@@ -2,10 +2,12 @@
 
 #include "apps/CaseBuilder.hpp"
 #include "apps/CaseConfig.hpp"
+#include "apps/Interrupt.hpp"
 #include "apps/Plots.hpp"
 #include "apps/Probes.hpp"
 #include "apps/Resume.hpp"
 #include "apps/Simulation.hpp"
+#include "apps/io/OutputError.hpp"
 #include "apps/io/ProbeWriter.hpp"
 #include "apps/io/Progress.hpp"
 #include "apps/io/RunReport.hpp"
@@ -20,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <regex>
 
 #ifndef FLOESPH_VERSION
@@ -105,8 +108,49 @@ bool prepareOutputFolder(const CaseConfig& c, const fs::path& dir) {
                   << dir.string() << "': cannot create the folder (" << ec.message() << ")\n";
         return false;
     }
-    clearOldOutput(dir);
+    try {
+        clearOldOutput(dir);
+    } catch (const fs::filesystem_error& e) {
+        std::cerr << "floesph: error: " << c.where("output.dir") << ": output.dir = '"
+                  << dir.string() << "': cannot clear an earlier run's files ("
+                  << e.code().message() << ")\n";
+        return false;
+    }
     return true;
+}
+
+namespace {
+
+/// `s` as one shell word: unchanged when it holds only characters no shell treats specially,
+/// else in single quotes.
+std::string shellWord(const std::string& s) {
+    const bool plain =
+        !s.empty() && s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                          "abcdefghijklmnopqrstuvwxyz"
+                                          "0123456789_-+=.,:/@%") == std::string::npos;
+    if (plain) return s;
+    std::string q = "'";
+    for (const char ch : s)
+        q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+    return q + "'";
+}
+
+} // namespace
+
+std::string resumeCommand(const fs::path& caseFile, const RunOptions& options, int threads,
+                          const fs::path& outDir, const fs::path& snapshot) {
+    std::string cmd = "floesph run " + shellWord(caseFile.string());
+    for (const auto& o : options.overrides)
+        if (o.rfind("--output.dir=", 0) != 0) cmd += " " + shellWord(o);
+    fs::path dir = outDir;
+    if (!dir.has_filename()) dir = dir.parent_path(); // "out/" names the folder "out"
+    cmd += " " + shellWord("--output.dir=" + dir.string() + "_resumed");
+    // The same thread count: a resumed run is bit for bit the uninterrupted one only then.
+    cmd += " --threads " + std::to_string(threads);
+    if (!options.plots) cmd += " --no-plots";
+    if (!options.progress) cmd += " --no-progress";
+    cmd += " --resume " + shellWord(snapshot.string());
+    return cmd;
 }
 
 void reportNumericalFailure(const NumericalError& e, std::size_t snapshots, const fs::path& dir) {
@@ -132,7 +176,9 @@ int runCase(const fs::path& caseFile, const std::vector<std::string>& overrides,
         std::cerr << "floesph: error: " << e.what() << "\n";
         return 2;
     }
-    return runLoadedCase(caseFile, config, options);
+    RunOptions o = options;
+    o.overrides = overrides;
+    return runLoadedCase(caseFile, config, o);
 }
 
 int runLoadedCase(const fs::path& caseFile, const CaseConfig& config, const RunOptions& options,
@@ -150,11 +196,13 @@ int runLoadedCase(const fs::path& caseFile, const CaseConfig& config, const RunO
         std::cerr << "floesph: warning: " << w << "\n";
     if (options.threads > 0) omp_set_num_threads(options.threads);
     const int threads = omp_get_max_threads();
-    if (!prepareOutputFolder(config, settings.outDir)) return 2;
+    if (!prepareOutputFolder(config, settings.outDir)) return 1;
+    // From here on a signal stops the run cleanly between two steps (apps/Interrupt.hpp).
+    const InterruptGuard interrupts;
 
     // 2. One loop for whatever the case holds (apps/Simulation.hpp).
-    io::SnapshotWriter snapshots(settings.outDir);
-    io::ProbeWriter probeFile(settings.outDir / "probes.csv", sim->probeNames());
+    std::optional<io::SnapshotWriter> snapshots;
+    std::optional<io::ProbeWriter> probeFile;
     io::RunReport report;
     report.set("version", std::string(FLOESPH_VERSION));
     report.set("case_file", fs::absolute(caseFile).string());
@@ -164,14 +212,18 @@ int runLoadedCase(const fs::path& caseFile, const CaseConfig& config, const RunO
     Clock clock(settings.tEnd, settings.snapshotInterval, sim->startTime());
     std::vector<Real> probeValues;
     io::Progress progress(settings.tEnd, options.progress ? stderr : nullptr);
-    Real nextProbe = 0.0;
+    Real nextProbe = 0.0, lastProbe = -1.0, lastSnapshot = -1.0;
+    fs::path lastSnapshotFile;
     auto sampleProbes = [&] {
         sim->sampleProbes(clock.time(), probeValues);
-        probeFile.write(clock.time(), probeValues);
+        probeFile->write(clock.time(), probeValues);
         nextProbe = clock.time() + settings.probeInterval;
+        lastProbe = clock.time();
     };
     auto writeSnapshot = [&] {
-        snapshots.write(clock.time(), sim->startStep() + clock.steps(), sim->snapshotSets());
+        lastSnapshotFile = settings.outDir / io::SnapshotWriter::fileName(snapshots->count());
+        snapshots->write(clock.time(), sim->startStep() + clock.steps(), sim->snapshotSets());
+        lastSnapshot = clock.time();
     };
     const auto wall0 = std::chrono::steady_clock::now();
     auto wallSeconds = [&] {
@@ -182,16 +234,19 @@ int runLoadedCase(const fs::path& caseFile, const CaseConfig& config, const RunO
         sum.status = status;
         report.set("status", status);
         sim->summarise(report, sum, clock.time(), clock.steps(), wallSeconds());
-        report.set("snapshots", static_cast<long long>(snapshots.count()));
+        report.set("snapshots", static_cast<long long>(snapshots ? snapshots->count() : 0));
         report.write(settings.outDir / "run.json");
         if (summary) *summary = sum;
     };
+    auto snapshotCount = [&] { return snapshots ? snapshots->count() : std::size_t{0}; };
 
     try {
+        snapshots.emplace(settings.outDir);
+        probeFile.emplace(settings.outDir / "probes.csv", sim->probeNames());
         sim->initialise();
         sampleProbes();
         writeSnapshot();
-        while (!clock.finished()) {
+        while (!clock.finished() && InterruptGuard::caught() == 0) {
             const Real dt = clock.proposeStep(sim->stableTimeStep());
             sim->step(clock.time(), dt);
             const bool output = clock.advance(dt);
@@ -201,15 +256,55 @@ int runLoadedCase(const fs::path& caseFile, const CaseConfig& config, const RunO
             progress.update(clock.time(), clock.steps(), dt);
         }
         progress.finish();
+        if (const int sig = InterruptGuard::caught(); sig != 0 && !clock.finished()) {
+            // The step in progress is done: the state now is a whole one, written out as
+            // the snapshot to resume from.
+            if (lastProbe != clock.time()) sampleProbes();
+            if (lastSnapshot != clock.time()) writeSnapshot();
+            probeFile->close();
+            report.set("signal", std::string(signalName(sig)));
+            report.set("resume_from", fs::absolute(lastSnapshotFile).string());
+            const std::string cmd = resumeCommand(caseFile, options, threads, settings.outDir,
+                                                  fs::absolute(lastSnapshotFile));
+            report.set("resume_command", cmd);
+            finish("interrupted");
+            std::cerr << "floesph: interrupted by " << signalName(sig) << " at t = " << clock.time()
+                      << " s (step " << sim->startStep() + clock.steps() << "); snapshot "
+                      << lastSnapshotFile.string() << " written, with "
+                      << "the probes and run.json\n"
+                      << "floesph: to continue: " << cmd << "\n";
+            return 128 + sig;
+        }
+        probeFile->close();
     } catch (const NumericalError& e) {
         progress.finish();
-        probeFile.flush();
-        finish(std::string("failed: ") + e.what());
-        reportNumericalFailure(e, snapshots.count(), settings.outDir);
+        try {
+            if (probeFile) probeFile->flush();
+            finish(std::string("failed: ") + e.what());
+        } catch (const io::OutputError& w) {
+            std::cerr << "floesph: error: " << w.what() << "\n";
+        }
+        reportNumericalFailure(e, snapshotCount(), settings.outDir);
+        return 1;
+    } catch (const io::OutputError& e) {
+        progress.finish();
+        std::cerr << "floesph: error: the output could not be written: " << e.what() << "\n";
+        try {
+            // run.json, when the disk still takes it: written whole or not at all.
+            finish(std::string("failed: output: ") + e.what());
+        } catch (const io::OutputError&) {
+        }
+        std::cerr << "floesph: the " << snapshotCount()
+                  << " snapshot(s) and the probes written before it are kept in "
+                  << settings.outDir.string() << "\n";
         return 1;
     }
-    probeFile.flush();
-    finish("completed");
+    try {
+        finish("completed");
+    } catch (const io::OutputError& e) {
+        std::cerr << "floesph: error: the output could not be written: " << e.what() << "\n";
+        return 1;
+    }
     std::cerr << sim->doneLine(clock.steps(), wallSeconds(), threads) << "\n";
     if (std::isfinite(sum.erDx) || std::isfinite(sum.erDy))
         std::cerr << "floesph: Er_d against the reference over 0-0.4 s: horizontal "

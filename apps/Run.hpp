@@ -21,6 +21,9 @@ struct RunOptions {
     /// A snapshot of an earlier run of the same case to continue from (fluid mode only;
     /// apps/Resume.hpp). Empty: start at t = 0.
     std::filesystem::path resumeFrom;
+    /// The command line's case overrides ("--section.key=value"), for the resume command an
+    /// interrupted run prints.
+    std::vector<std::string> overrides;
 };
 
 /// The run's settings that are not physics: read and checked before anything is written.
@@ -56,8 +59,15 @@ void reportNumericalFailure(const NumericalError& e, std::size_t snapshots,
 /// folder never mixes two runs.
 void clearOldOutput(const std::filesystem::path& dir);
 
-/// Exit codes: 0 success, 1 numerical failure (output so far kept), 2 bad input (nothing
-/// written), 3 the run succeeded but a plot could not be made.
+/// The command that continues an interrupted run from `snapshot` into `<outDir>_resumed`: the
+/// same case file, overrides and thread count (README, "Stopping and resuming a run").
+std::string resumeCommand(const std::filesystem::path& caseFile, const RunOptions& options,
+                          int threads, const std::filesystem::path& outDir,
+                          const std::filesystem::path& snapshot);
+
+/// Exit codes: 0 success, 1 numerical failure or the output could not be written (output so
+/// far kept), 2 bad input (nothing written), 3 the run succeeded but a plot could not be made,
+/// 130 / 143 interrupted by SIGINT / SIGTERM (a snapshot to resume from written).
 int runCase(const std::filesystem::path& caseFile, const std::vector<std::string>& overrides,
             const RunOptions& options);
 

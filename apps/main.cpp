@@ -5,8 +5,10 @@
 #include "apps/CaseSchema.hpp"
 #include "apps/Compare.hpp"
 #include "apps/Run.hpp"
+#include "apps/io/OutputError.hpp"
 #include "core/Error.hpp"
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -30,8 +32,10 @@ const char* kUsage = R"(usage:
   floesph keys          list every case key with its meaning
   floesph --version
 
-exit codes: 0 done, 1 the run failed numerically (output so far kept),
-            2 bad input (nothing written), 3 the run finished but a plot failed
+exit codes: 0 done, 1 the run failed numerically or its output could not be written
+            (output so far kept), 2 bad input (nothing written), 3 the run finished but a
+            plot failed, 130 / 143 interrupted by SIGINT / SIGTERM (snapshot written; a
+            second signal aborts at once)
 )";
 
 int usageError(const std::string& what) {
@@ -42,6 +46,9 @@ int usageError(const std::string& what) {
 } // namespace
 
 int main(int argc, char** argv) {
+    // Past a file-size limit (ulimit -f) a write should fail with EFBIG and be reported like
+    // a full disk, not kill the program with SIGXFSZ and no word.
+    std::signal(SIGXFSZ, SIG_IGN);
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
         std::cout << kUsage;
@@ -103,6 +110,9 @@ int main(int argc, char** argv) {
     } catch (const floe::InputError& e) {
         std::cerr << "floesph: error: " << e.what() << "\n";
         return 2;
+    } catch (const floe::io::OutputError& e) {
+        std::cerr << "floesph: error: the output could not be written: " << e.what() << "\n";
+        return 1;
     } catch (const std::exception& e) {
         std::cerr << "floesph: internal error: " << e.what() << "\n";
         return 4;

@@ -13,23 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// HDF5 prints its own error stack on every failed call; the reader reports failures itself,
-/// so the printing is off while it works and restored afterwards.
-class QuietHdf5 {
-  public:
-    QuietHdf5() {
-        H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    }
-    ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-    QuietHdf5(const QuietHdf5&) = delete;
-    QuietHdf5& operator=(const QuietHdf5&) = delete;
-
-  private:
-    H5E_auto2_t func_ = nullptr;
-    void* data_ = nullptr;
-};
-
 template <class T>
 T readAttribute(hid_t owner, const char* name, hid_t memType, const std::string& where) {
     if (H5Aexists(owner, name) <= 0)

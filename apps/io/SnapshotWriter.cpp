@@ -2,6 +2,7 @@
 
 #include "apps/io/AtomicFile.hpp"
 #include "apps/io/Hdf5Handle.hpp"
+#include "apps/io/OutputError.hpp"
 
 #include "core/Error.hpp"
 
@@ -12,7 +13,9 @@
 #include <cstdio>
 #include <set>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
+#include <vector>
 
 namespace floe::io {
 
@@ -23,7 +26,7 @@ namespace {
 using Handle = Hdf5Handle;
 
 void check(herr_t status, const std::string& what) {
-    if (status < 0) throw InputError("snapshot: HDF5 failed to " + what);
+    if (status < 0) throw InputError("snapshot: HDF5 failed to " + what + hdf5SystemReason());
 }
 
 void writeAttribute(hid_t owner, const char* name, hid_t fileType, hid_t memType, const void* value,
@@ -151,21 +154,18 @@ void SnapshotWriter::write(Real t, long long step, std::span<const ParticleSetVi
     validate(sets);
     const std::string name = fileName(count_);
     const fs::path target = dir_ / name;
-    const fs::path tmp = fs::path(target) += ".tmp";
+    // HDF5 builds the file in memory and this writer puts it on disk: every disk error is
+    // then a plain write(2) error with its errno (HDF5 1.10 reports some only as "could not
+    // close" and, after a failed close, crashes at exit), and the file appears whole under its
+    // name or not at all (writeFileAtomically).
+    std::vector<char> image;
     try {
-        writeHdf5(tmp, t, step, sets);
-    } catch (...) {
-        std::error_code ec;
-        fs::remove(tmp, ec); // a half-written file must not be mistaken for a snapshot
-        throw;
+        const QuietHdf5 quiet;
+        image = writeHdf5(target, t, step, sets);
+    } catch (const InputError& e) {
+        throw OutputError(e.what()); // the case was fine; the library refused
     }
-    std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        const std::string reason = ec.message();
-        fs::remove(tmp, ec);
-        throw InputError("snapshot: could not rename " + tmp.string() + ": " + reason);
-    }
+    writeFileAtomically(target, std::string_view(image.data(), image.size()));
 
     SnapshotEntry entry{t, name, {}};
     entry.sets.reserve(sets.size());
@@ -181,10 +181,13 @@ void SnapshotWriter::write(Real t, long long step, std::span<const ParticleSetVi
     writeXdmf(entry);
 }
 
-void SnapshotWriter::writeHdf5(const fs::path& file, Real t, long long step,
-                               std::span<const ParticleSetView> sets) {
+std::vector<char> SnapshotWriter::writeHdf5(const fs::path& file, Real t, long long step,
+                                            std::span<const ParticleSetView> sets) {
     const std::string where = file.string();
-    Handle h5(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+    // The core driver without a backing store: nothing touches the disk.
+    Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access properties");
+    check(H5Pset_fapl_core(access.get(), std::size_t{1} << 20, 0), "select the in-memory driver");
+    Handle h5(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose,
               "file " + where);
     const double time = t;
     const std::int64_t steps = step;
@@ -207,7 +210,14 @@ void SnapshotWriter::writeHdf5(const fs::path& file, Real t, long long step,
         for (const auto& [field, values] : s.vectors)
             writeDataset(group.get(), field, values.size(), 3, padTo3(values, buffer_), groupPath);
     }
+    check(H5Fflush(h5.get(), H5F_SCOPE_GLOBAL), "flush " + where);
+    const ssize_t size = H5Fget_file_image(h5.get(), nullptr, 0);
+    if (size <= 0) throw InputError("snapshot: HDF5 could not size the image of " + where);
+    std::vector<char> image(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(h5.get(), image.data(), image.size()) != size)
+        throw InputError("snapshot: HDF5 could not copy the image of " + where);
     h5.close("file " + where);
+    return image;
 }
 
 void SnapshotWriter::writeXdmf(const SnapshotEntry& snap) {

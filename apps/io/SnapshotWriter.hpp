@@ -42,7 +42,8 @@ class SnapshotWriter {
 
     /// Write one snapshot of all `sets` at simulated time `t` after `step` steps. Throws
     /// std::invalid_argument for inconsistent views (size mismatch, bad or duplicate names) and
-    /// InputError when the files cannot be written (the message names the file).
+    /// OutputError when the files cannot be written (the message names the file and the
+    /// operating system's reason; no half-written snapshot is left).
     void write(Real t, long long step, std::span<const ParticleSetView> sets);
 
     /// Number of snapshots written so far.
@@ -71,8 +72,9 @@ class SnapshotWriter {
         std::vector<SetEntry> sets;
     };
 
-    void writeHdf5(const std::filesystem::path& file, Real t, long long step,
-                   std::span<const ParticleSetView> sets);
+    /// The snapshot as an HDF5 file image in memory (`file` names it in messages).
+    std::vector<char> writeHdf5(const std::filesystem::path& file, Real t, long long step,
+                                std::span<const ParticleSetView> sets);
     void writeXdmf(const SnapshotEntry& latest);
 
     std::filesystem::path dir_;

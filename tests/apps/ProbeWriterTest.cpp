@@ -1,4 +1,5 @@
 #include "apps/io/ProbeWriter.hpp"
+#include "apps/io/OutputError.hpp"
 
 #include "TempDir.hpp"
 #include "core/Error.hpp"
@@ -82,7 +83,7 @@ TEST(ProbeWriter, RejectsBadNamesAndWrongValueCount) {
     EXPECT_THROW(ProbeWriter(file, {"a", "a"}), InputError);
     EXPECT_THROW(ProbeWriter(file, {"t"}), InputError);
     EXPECT_THROW(ProbeWriter(file, {""}), InputError);
-    EXPECT_THROW(ProbeWriter(dir.path() / "missing" / "probes.csv", {"a"}), InputError);
+    EXPECT_THROW(ProbeWriter(dir.path() / "missing" / "probes.csv", {"a"}), floe::io::OutputError);
     ProbeWriter probes(file, {"a", "b"});
     const std::vector<Real> one{1.0};
     EXPECT_THROW(probes.write(0.0, one), std::invalid_argument);
