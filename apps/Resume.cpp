@@ -19,9 +19,11 @@ std::string mismatch(const fs::path& f, const std::string& what) {
 
 } // namespace
 
-ResumePoint loadResumeSnapshot(const fs::path& snapshot, FluidSetup& setup, Real tEnd,
-                               const fs::path& outDir) {
-    const io::SnapshotReader snap(snapshot);
+namespace {
+
+/// What every resume checks: not into the snapshot's own folder, this build's dimension, a
+/// time before t_end.
+void checkCommon(const io::SnapshotReader& snap, Real tEnd, const fs::path& outDir) {
     const fs::path& f = snap.file();
     std::error_code ec;
     if (fs::exists(outDir, ec) && fs::equivalent(outDir, fs::absolute(f).parent_path(), ec))
@@ -37,7 +39,40 @@ ResumePoint loadResumeSnapshot(const fs::path& snapshot, FluidSetup& setup, Real
           << " s is not before case.t_end = " << tEnd << " s: nothing to resume";
         throw InputError(m.str());
     }
+}
 
+} // namespace
+
+ResumePoint checkSolidSnapshot(const fs::path& snapshot, const SolidParticles& solid, Real tEnd,
+                               const fs::path& outDir) {
+    const io::SnapshotReader snap(snapshot);
+    checkCommon(snap, tEnd, outDir);
+    const fs::path& f = snap.file();
+    if (!snap.hasSet("solid") || snap.count("solid") != solid.size())
+        throw InputError(
+            mismatch(f, "the case builds " + std::to_string(solid.size()) + " solid particles"));
+    if (!snap.hasRestart())
+        throw InputError(f.string() + ": the snapshot carries no restart state (written by an "
+                                      "older floesph); solid runs resume only from snapshots "
+                                      "that do");
+    // Positions are not compared (the solid moved); the reference positions must agree.
+    const std::vector<double> x0 = snap.restartArray("solid_initialPosition");
+    if (x0.size() != kDim * solid.size())
+        throw InputError(mismatch(f, "its solid reference positions are of another size"));
+    for (std::size_t i = 0; i < solid.size(); ++i)
+        for (int d = 0; d < kDim; ++d)
+            if (std::abs(x0[kDim * i + static_cast<std::size_t>(d)] - solid.initialPosition[i][d]) >
+                1e-9 * (1.0 + solid.initialPosition[i].norm()))
+                throw InputError(
+                    mismatch(f, "solid particle " + std::to_string(i) + " started elsewhere"));
+    return ResumePoint{f, snap.time(), snap.step()};
+}
+
+ResumePoint loadResumeSnapshot(const fs::path& snapshot, FluidSetup& setup, Real tEnd,
+                               const fs::path& outDir) {
+    const io::SnapshotReader snap(snapshot);
+    checkCommon(snap, tEnd, outDir);
+    const fs::path& f = snap.file();
     FluidParticles& p = setup.fluid;
     const std::size_t n = p.size();
     if (snap.count("fluid") != n)

@@ -1,15 +1,18 @@
 #pragma once
 /// \file Resume.hpp
-/// `floesph run CASE --resume SNAPSHOT`: continue a fluid run from one of its snapshots.
+/// `floesph run CASE --resume SNAPSHOT`: continue a run from one of its snapshots.
 ///
-/// The case is built as usual (same file, same overrides as the run that wrote the snapshot),
-/// then the fluid particles take the snapshot's position, velocity and density, matched by id;
-/// masses, walls and the wavemaker come from the build (the piston from the snapshot's time).
-/// The rates the integrator carries between steps (acceleration, Dρ/Dt, XSPH velocity) are not
-/// in a snapshot: they are evaluated afresh at the snapshot's state, as at t = 0, so a resumed
-/// run follows the uninterrupted one closely but not to the last bit (tests/apps/ResumeTest).
+/// The case is built as usual (same file, same overrides as the run that wrote the snapshot)
+/// and checked against the snapshot here. A snapshot with a /restart group
+/// (apps/RestartState.hpp; fluid and solid mode) then gives the solvers and the driver loop
+/// their whole state and the run continues bit for bit (tests/apps/ExactRestartTest).
+/// An older snapshot without it resumes a fluid run approximately: the fluid particles take
+/// the snapshot's position, velocity and density, matched by id, and the rates the integrator
+/// carries (acceleration, Dρ/Dt, XSPH velocity) are evaluated afresh at that state, so the run
+/// follows the uninterrupted one closely but not to the last bit (tests/apps/ResumeTest).
 
 #include "apps/CaseBuilder.hpp"
+#include "solid/SolidParticles.hpp"
 
 #include <filesystem>
 
@@ -27,5 +30,10 @@ struct ResumePoint {
 /// Throws InputError naming the file and what does not match.
 ResumePoint loadResumeSnapshot(const std::filesystem::path& snapshot, FluidSetup& setup, Real tEnd,
                                const std::filesystem::path& outDir);
+
+/// The same checks for a solid-mode run (dimension, time, folder, the solid's particle count
+/// and clamps). Throws InputError.
+ResumePoint checkSolidSnapshot(const std::filesystem::path& snapshot, const SolidParticles& solid,
+                               Real tEnd, const std::filesystem::path& outDir);
 
 } // namespace floe::app

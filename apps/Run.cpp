@@ -5,6 +5,7 @@
 #include "apps/Interrupt.hpp"
 #include "apps/Plots.hpp"
 #include "apps/Probes.hpp"
+#include "apps/RestartState.hpp"
 #include "apps/Resume.hpp"
 #include "apps/Simulation.hpp"
 #include "apps/io/OutputError.hpp"
@@ -209,7 +210,12 @@ int runLoadedCase(const fs::path& caseFile, const CaseConfig& config, const RunO
     report.set("case", config.flattened());
     sim->describe(report, threads);
 
-    Clock clock(settings.tEnd, settings.snapshotInterval, sim->startTime());
+    // A run resumed exactly continues the clock of the run it continues: same origin of the
+    // output times, same compensation (apps/RestartState.hpp).
+    const std::optional<DriverState>& resumed = sim->driverState();
+    Clock clock(settings.tEnd, settings.snapshotInterval,
+                resumed ? resumed->clockOrigin : sim->startTime());
+    if (resumed) clock.restore(resumed->time, resumed->compensation, resumed->outputIndex);
     std::vector<Real> probeValues;
     io::Progress progress(settings.tEnd, options.progress ? stderr : nullptr);
     Real nextProbe = 0.0, lastProbe = -1.0, lastSnapshot = -1.0;
@@ -222,7 +228,10 @@ int runLoadedCase(const fs::path& caseFile, const CaseConfig& config, const RunO
     };
     auto writeSnapshot = [&] {
         lastSnapshotFile = settings.outDir / io::SnapshotWriter::fileName(snapshots->count());
-        snapshots->write(clock.time(), sim->startStep() + clock.steps(), sim->snapshotSets());
+        const DriverState d{clock.origin(), clock.time(), clock.compensation(), clock.outputIndex(),
+                            nextProbe};
+        snapshots->write(clock.time(), sim->startStep() + clock.steps(), sim->snapshotSets(),
+                         sim->restartArrays(d));
         lastSnapshot = clock.time();
     };
     const auto wall0 = std::chrono::steady_clock::now();
@@ -245,6 +254,7 @@ int runLoadedCase(const fs::path& caseFile, const CaseConfig& config, const RunO
         probeFile.emplace(settings.outDir / "probes.csv", sim->probeNames());
         sim->initialise();
         sampleProbes();
+        if (resumed) nextProbe = resumed->nextProbe; // the schedule of the run continued
         writeSnapshot();
         while (!clock.finished() && InterruptGuard::caught() == 0) {
             const Real dt = clock.proposeStep(sim->stableTimeStep());
@@ -259,7 +269,11 @@ int runLoadedCase(const fs::path& caseFile, const CaseConfig& config, const RunO
         if (const int sig = InterruptGuard::caught(); sig != 0 && !clock.finished()) {
             // The step in progress is done: the state now is a whole one, written out as
             // the snapshot to resume from.
+            // The extra probe line keeps the schedule: a resumed run samples when this one
+            // would have.
+            const Real due = nextProbe;
             if (lastProbe != clock.time()) sampleProbes();
+            nextProbe = due;
             if (lastSnapshot != clock.time()) writeSnapshot();
             probeFile->close();
             report.set("signal", std::string(signalName(sig)));

@@ -57,8 +57,9 @@ std::unique_ptr<Simulation> Simulation::build(const CaseConfig& c, const fs::pat
     if (s.mode_ != "fluid" && s.mode_ != "solid" && s.mode_ != "coupled")
         c.fail("case.mode", "unknown mode; allowed: fluid solid coupled");
     const bool hasFluid = s.mode_ != "solid", hasSolid = s.mode_ != "fluid";
-    if (!resumeFrom.empty() && s.mode_ != "fluid")
-        c.fail("case.mode", "--resume continues fluid runs only (case.mode = fluid)");
+    if (!resumeFrom.empty() && s.mode_ == "coupled")
+        c.fail("case.mode", "--resume continues fluid and solid runs only (the exact restart of "
+                            "coupled runs is not built yet)");
     // A key the run would ignore is a mistake in the case: reported like an unknown key.
     if (s.mode_ != "coupled") rejectKeysOfOtherMode(c, hasSolid);
     s.settings_ = readSettings(c);
@@ -84,10 +85,42 @@ std::unique_ptr<Simulation> Simulation::build(const CaseConfig& c, const fs::pat
                                                s.loads_.moorings.size());
     }
     if (hasFluid && hasSolid) s.readReferences(c);
-    if (!resumeFrom.empty())
-        s.resume_ = loadResumeSnapshot(resumeFrom, fluid, s.settings_.tEnd, s.settings_.outDir);
+    bool exact = false;
+    if (!resumeFrom.empty()) {
+        s.resume_ =
+            hasFluid ? loadResumeSnapshot(resumeFrom, fluid, s.settings_.tEnd, s.settings_.outDir)
+                     : checkSolidSnapshot(resumeFrom, solid.particles, s.settings_.tEnd,
+                                          s.settings_.outDir);
+        exact = io::SnapshotReader(resumeFrom).hasRestart();
+    }
     s.assemble(fluid, solid);
+    if (exact) s.restore(resumeFrom);
     return sim;
+}
+
+void Simulation::restore(const fs::path& snapshot) {
+    const io::SnapshotReader snap(snapshot);
+    const DriverState d = getDriver(snap);
+    if (fluid_) {
+        FluidSolverState st = fluid_->state();
+        getFluid(snap, st);
+        fluid_->restore(st);
+    }
+    if (solid_) {
+        SolidSolverState st = solid_->state();
+        getSolid(snap, st);
+        solid_->restore(st);
+    }
+    driver_ = d;
+}
+
+std::vector<io::RestartArray> Simulation::restartArrays(const DriverState& d) const {
+    std::vector<io::RestartArray> out;
+    if (coupling_) return out;
+    putDriver(out, d);
+    if (fluid_) putFluid(out, fluid_->state());
+    if (solid_) putSolid(out, solid_->state());
+    return out;
 }
 
 void Simulation::assemble(FluidSetup& fluid, SolidSetup& solid) {
@@ -168,8 +201,8 @@ void Simulation::readReferences(const CaseConfig& c) {
 void Simulation::initialise() {
     if (coupling_) {
         coupling_->initialise(0.0);
-    } else if (fluid_) {
-        fluid_->initialise(startTime());
+    } else if (fluid_ && !driver_) {
+        fluid_->initialise(startTime()); // (restored runs have their rates from the snapshot)
     }
     if (solid_)
         watch_ = BodyWatch(solid_->particles(), bodies_, tankOf(fluidSetup_),

@@ -24,6 +24,7 @@
 #include "apps/CaseConfig.hpp"
 #include "apps/CaseLoads.hpp"
 #include "apps/Probes.hpp"
+#include "apps/RestartState.hpp"
 #include "apps/Resume.hpp"
 #include "apps/Run.hpp"
 #include "apps/SolidCase.hpp"
@@ -68,8 +69,8 @@ struct RunSummary {
 class Simulation {
   public:
     /// Read and check every key of the case and build what it holds. Throws InputError
-    /// (naming the file, line and key); writes nothing. `resumeFrom`: a fluid run's snapshot
-    /// to continue from (apps/Resume.hpp), or empty.
+    /// (naming the file, line and key); writes nothing. `resumeFrom`: a snapshot of a fluid or
+    /// solid run of this case to continue from (apps/Resume.hpp), or empty.
     static std::unique_ptr<Simulation> build(const CaseConfig& c,
                                              const std::filesystem::path& resumeFrom = {});
 
@@ -79,6 +80,11 @@ class Simulation {
     /// Where the run starts (the snapshot's time and step count when resumed, else 0).
     Real startTime() const { return resume_ ? resume_->time : 0.0; }
     long long startStep() const { return resume_ ? resume_->step : 0; }
+    /// The driver loop's clock and probe schedule to continue with, when resumed exactly.
+    const std::optional<DriverState>& driverState() const { return driver_; }
+    /// The /restart arrays of a snapshot taken now (apps/RestartState.hpp); empty in coupled
+    /// mode, whose exact restart is not built yet.
+    std::vector<io::RestartArray> restartArrays(const DriverState& d) const;
 
     /// Evaluate the initial rates (fluid) and fill the interface layer (coupling).
     void initialise();
@@ -118,6 +124,9 @@ class Simulation {
     RunSettings settings_;
     std::vector<std::string> warnings_;
     std::optional<ResumePoint> resume_;
+    std::optional<DriverState> driver_; ///< set when resumed from a /restart group
+    /// Read the /restart group into the assembled solvers.
+    void restore(const std::filesystem::path& snapshot);
 
     // The water, when the case has one.
     std::unique_ptr<FluidSolver> fluid_;

@@ -25,6 +25,19 @@ class Clock {
     /// an output time (or the end).
     bool advance(Real dt);
 
+    // Exact restart (apps/RestartState.hpp): the state advance() carries, read and restored
+    // so that a resumed run proposes the same steps and lands on the same output times.
+    Real origin() const { return tStart_; }
+    Real compensation() const { return compensation_; }
+    long long outputIndex() const { return outputIndex_; }
+    /// Continue a clock made with the same end, interval and origin from time t (the step
+    /// count starts again at 0: it counts this run's steps).
+    void restore(Real t, Real compensation, long long outputIndex) {
+        t_ = t;
+        compensation_ = compensation;
+        outputIndex_ = outputIndex;
+    }
+
   private:
     Real nextTarget() const;
 

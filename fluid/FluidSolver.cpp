@@ -94,6 +94,64 @@ void FluidSolver::initialise(Real t0) {
     initialised_ = true;
 }
 
+FluidSolverState FluidSolver::state() const {
+    FluidSolverState s;
+    s.particles = p_;
+    s.ids = id_;
+    s.builtPosition = builtPosition_;
+    for (const auto& b : boundaries_) {
+        s.boundaryPosition.push_back(b.set->position);
+        s.boundaryVelocity.push_back(b.set->velocity);
+        s.boundaryAcceleration.push_back(b.set->acceleration);
+        s.boundaryPressure.push_back(b.set->pressure);
+        s.boundaryBuiltPosition.push_back(b.builtPosition);
+    }
+    s.time = t_;
+    s.steps = steps_;
+    s.maxSpeed = maxSpeed_;
+    s.maxAcceleration = maxAccel_;
+    return s;
+}
+
+void FluidSolver::restore(const FluidSolverState& s) {
+    const std::size_t n = p_.size();
+    bool fits = s.particles.size() == n && s.ids.size() == n && s.builtPosition.size() == n &&
+                s.boundaryPosition.size() == boundaries_.size() &&
+                s.boundaryVelocity.size() == boundaries_.size() &&
+                s.boundaryAcceleration.size() == boundaries_.size() &&
+                s.boundaryPressure.size() == boundaries_.size() &&
+                s.boundaryBuiltPosition.size() == boundaries_.size();
+    for (std::size_t k = 0; fits && k < boundaries_.size(); ++k) {
+        const BoundaryParticles& b = *boundaries_[k].set;
+        fits = s.boundaryPosition[k].size() == b.size() &&
+               s.boundaryVelocity[k].size() == b.velocity.size() &&
+               s.boundaryAcceleration[k].size() == b.acceleration.size() &&
+               s.boundaryPressure[k].size() == b.pressure.size() &&
+               s.boundaryBuiltPosition[k].size() == b.size();
+    }
+    if (!fits) throw std::invalid_argument("FluidSolver::restore: the state is of another case");
+    p_ = s.particles;
+    id_ = s.ids;
+    t_ = s.time;
+    steps_ = s.steps;
+    // The lists at the positions they were built at, then the current positions back.
+    p_.position = s.builtPosition;
+    for (std::size_t k = 0; k < boundaries_.size(); ++k)
+        boundaries_[k].set->position = s.boundaryBuiltPosition[k];
+    rebuildNeighbours();
+    p_.position = s.particles.position;
+    for (std::size_t k = 0; k < boundaries_.size(); ++k) {
+        boundaries_[k].set->position = s.boundaryPosition[k];
+        boundaries_[k].set->velocity = s.boundaryVelocity[k];
+        boundaries_[k].set->acceleration = s.boundaryAcceleration[k];
+        boundaries_[k].set->pressure = s.boundaryPressure[k];
+    }
+    // The step-size inputs of the last rate evaluation (stableTimeStep reads them).
+    maxSpeed_ = s.maxSpeed;
+    maxAccel_ = s.maxAcceleration;
+    initialised_ = true;
+}
+
 Real FluidSolver::stableTimeStep() const {
     const Real h = kernel_.h();
     Real dt = h / (eos_.c0() + maxSpeed_);

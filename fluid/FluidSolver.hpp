@@ -28,6 +28,25 @@ struct FluidTimers {
     double integrate = 0.0;  ///< kicks, drift, watchdog, reordering
 };
 
+/// Everything a step carries over to the next beyond the case as built: the particles in
+/// their store order (the order sets the order of every sum) with the rates the integrator
+/// carries (acceleration, Dρ/Dt, XSPH), the positions the current neighbour lists were built
+/// at, the boundary sets' kinematics, the clocks and the step-size inputs. With it,
+/// FluidSolver::restore continues a run bit for bit.
+struct FluidSolverState {
+    FluidParticles particles;
+    Field<Index> ids;
+    Field<Vec> builtPosition;
+    std::vector<Field<Vec>> boundaryPosition, boundaryVelocity, boundaryAcceleration,
+        boundaryBuiltPosition;
+    /// Recomputed before every use; kept so that the first snapshot of a resumed run shows
+    /// the walls as the last one of the run it continues.
+    std::vector<Field<Real>> boundaryPressure;
+    Real time = 0.0;
+    long long steps = 0;
+    Real maxSpeed = 0.0, maxAcceleration = 0.0;
+};
+
 class FluidSolver {
   public:
     FluidSolver(const FluidParameters& params, FluidParticles particles);
@@ -39,6 +58,14 @@ class FluidSolver {
 
     /// Builds neighbour lists and the rates at the start time; call once before step().
     void initialise(Real t0 = 0.0);
+
+    /// The state to continue from (between steps, after initialise()).
+    FluidSolverState state() const;
+    /// Instead of initialise(): continue from `s`, taken by state() of a solver built from the
+    /// same case (same particle and boundary counts; std::invalid_argument otherwise). The
+    /// neighbour lists are rebuilt at the positions they were built at, so they are the same
+    /// lists, in the same order.
+    void restore(const FluidSolverState& s);
 
     /// Z19 (21) with the force criterion read as √(h/a_max) (NUMERICS §2 Fix).
     Real stableTimeStep() const;

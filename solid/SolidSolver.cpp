@@ -9,6 +9,7 @@
 #include <exception>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace floe {
@@ -263,6 +264,27 @@ Vec SolidSolver::internalAcceleration(std::size_t i) const {
         a.noalias() += f / p_.mass[i];
     }
     return a;
+}
+
+SolidSolverState SolidSolver::state() const {
+    return SolidSolverState{p_, accInternal_, time_, steps_, ratesValid_};
+}
+
+void SolidSolver::restore(const SolidSolverState& s) {
+    const std::size_t n = p_.size();
+    if (s.particles.size() != n || s.internalAcceleration.size() != n)
+        throw std::invalid_argument("SolidSolver::restore: the state is of another case");
+    p_ = s.particles;
+    accInternal_ = s.internalAcceleration;
+    time_ = s.time;
+    steps_ = s.steps;
+    ratesValid_ = s.ratesValid;
+    if (!ratesValid_) return;
+    // The same grid and lists the last step built at these positions (one thread builds the
+    // same lists as a team).
+    list_.prepare(1, n);
+    grid_.build(p_.position, kernel_.support());
+    list_.buildSelf(p_.position, grid_, kernel_.support());
 }
 
 void SolidSolver::computeAcceleration() {

@@ -24,6 +24,17 @@
 
 namespace floe {
 
+/// What a step carries over to the next beyond the case as built: the particles (stress,
+/// density, positions, velocities, …), the internal acceleration a^{n+1} kept for the next
+/// kick, and the clocks. With it, SolidSolver::restore continues a run bit for bit.
+struct SolidSolverState {
+    SolidParticles particles;
+    Field<Vec> internalAcceleration;
+    Real time = 0.0;
+    long long steps = 0;
+    bool ratesValid = false;
+};
+
 /// Owns the solid particles and advances them in time.
 ///
 /// Integrator (one neighbour rebuild and one evaluation of each rate per step): kick–drift–kick
@@ -100,6 +111,13 @@ class SolidSolver {
     /// Throws InputError for a bad dt or force size, NumericalError from the watchdog (a NaN
     /// anywhere, or density outside [densityMin, densityMax] ρ0).
     void step(Real dt, std::span<const Vec> externalForce = {});
+
+    /// The state to continue from (between steps).
+    SolidSolverState state() const;
+    /// Continue from `s`, taken by state() of a solver built from the same case (same
+    /// particle count; std::invalid_argument otherwise). The neighbour list the next drift
+    /// reads is rebuilt at the current positions, as the last step left it.
+    void restore(const SolidSolverState& s);
 
     /// Σ ½ m v².
     Real kineticEnergy() const;

@@ -89,6 +89,30 @@ std::vector<double> SnapshotReader::dataset(const std::string& set, const std::s
     return values;
 }
 
+bool SnapshotReader::hasRestart() const {
+    return hasSet("restart");
+}
+
+std::vector<double> SnapshotReader::restartArray(const std::string& name) const {
+    const QuietHdf5 quiet;
+    const std::string path = "restart/" + name;
+    const std::string where = file_.string() + ":/" + path;
+    if (!hasRestart() || H5Lexists(id_, path.c_str(), H5P_DEFAULT) <= 0)
+        throw InputError(file_.string() + ": the snapshot has no restart array '/" + path +
+                         "' (written by another version of floesph?)");
+    Hdf5Handle data(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), H5Dclose, "dataset " + where, "open");
+    Hdf5Handle space(H5Dget_space(data.get()), H5Sclose, "the dataspace of " + where, "read");
+    hsize_t n = 0;
+    if (H5Sget_simple_extent_ndims(space.get()) != 1 ||
+        H5Sget_simple_extent_dims(space.get(), &n, nullptr) < 0)
+        throw InputError(where + ": expected a 1-D array");
+    std::vector<double> values(static_cast<std::size_t>(n));
+    if (n > 0 &&
+        H5Dread(data.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+        throw InputError(where + ": cannot read the data");
+    return values;
+}
+
 Field<Real> SnapshotReader::scalar(const std::string& set, const std::string& name) const {
     const std::vector<double> v = dataset(set, name, 1);
     return Field<Real>(v.begin(), v.end());

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace floe::io {
 
@@ -30,6 +31,11 @@ class SnapshotReader {
     Field<Real> scalar(const std::string& set, const std::string& name) const;
     /// An N×3 float64 dataset of `set` (the z column dropped in 2-D).
     Field<Vec> vector(const std::string& set, const std::string& name) const;
+
+    /// Whether the snapshot carries the /restart group (SnapshotWriter.hpp).
+    bool hasRestart() const;
+    /// The 1-D array /restart/<name> (InputError when absent).
+    std::vector<double> restartArray(const std::string& name) const;
 
   private:
     std::vector<double> dataset(const std::string& set, const std::string& name,

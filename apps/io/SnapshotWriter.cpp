@@ -150,7 +150,8 @@ std::string SnapshotWriter::fileName(std::size_t index) {
     return buf;
 }
 
-void SnapshotWriter::write(Real t, long long step, std::span<const ParticleSetView> sets) {
+void SnapshotWriter::write(Real t, long long step, std::span<const ParticleSetView> sets,
+                           std::span<const RestartArray> restart) {
     validate(sets);
     const std::string name = fileName(count_);
     const fs::path target = dir_ / name;
@@ -161,7 +162,7 @@ void SnapshotWriter::write(Real t, long long step, std::span<const ParticleSetVi
     std::vector<char> image;
     try {
         const QuietHdf5 quiet;
-        image = writeHdf5(target, t, step, sets);
+        image = writeHdf5(target, t, step, sets, restart);
     } catch (const InputError& e) {
         throw OutputError(e.what()); // the case was fine; the library refused
     }
@@ -182,7 +183,8 @@ void SnapshotWriter::write(Real t, long long step, std::span<const ParticleSetVi
 }
 
 std::vector<char> SnapshotWriter::writeHdf5(const fs::path& file, Real t, long long step,
-                                            std::span<const ParticleSetView> sets) {
+                                            std::span<const ParticleSetView> sets,
+                                            std::span<const RestartArray> restart) {
     const std::string where = file.string();
     // The core driver without a backing store: nothing touches the disk.
     Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access properties");
@@ -209,6 +211,15 @@ std::vector<char> SnapshotWriter::writeHdf5(const fs::path& file, Real t, long l
             writeDataset(group.get(), field, values.size(), 0, values.data(), groupPath);
         for (const auto& [field, values] : s.vectors)
             writeDataset(group.get(), field, values.size(), 3, padTo3(values, buffer_), groupPath);
+    }
+    if (!restart.empty()) {
+        const std::string groupPath = where + ":/restart";
+        Handle group(H5Gcreate2(h5.get(), "restart", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                     H5Gclose, "group " + groupPath);
+        for (const RestartArray& a : restart) {
+            checkName(a.name, "restart array");
+            writeDataset(group.get(), a.name, a.values.size(), 0, a.values.data(), groupPath);
+        }
     }
     check(H5Fflush(h5.get(), H5F_SCOPE_GLOBAL), "flush " + where);
     const ssize_t size = H5Fget_file_image(h5.get(), nullptr, 0);

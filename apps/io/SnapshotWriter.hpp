@@ -8,6 +8,9 @@
 ///     position   N×3 float64 (z = 0 in 2-D so that ParaView shows the points)
 ///     <scalar>   N   float64
 ///     <vector>   N×3 float64 (z = 0 in 2-D)
+///   /restart/    (when the run gives it) the state an exact restart needs beyond the sets
+///     <name>     1-D float64, one array per item (apps/RestartState.hpp says what is there);
+///                not listed in the XDMF sidecar
 /// `particles.xmf` is an XDMF 2 temporal collection with one spatial collection per snapshot and
 /// one Polyvertex grid per non-empty set.
 
@@ -30,6 +33,12 @@ struct ParticleSetView {
     std::vector<std::pair<std::string, std::span<const Vec>>> vectors;  ///< per-particle
 };
 
+/// One named array of the /restart group: integers are stored as doubles (exact below 2^53).
+struct RestartArray {
+    std::string name;
+    std::vector<double> values;
+};
+
 /// Writes snapshots into a directory. Each snapshot file is written under a temporary name and
 /// renamed, and `particles.xmf` is rewritten the same way after every snapshot, so a crash at any
 /// point leaves every snapshot already written intact and readable by ParaView.
@@ -44,7 +53,8 @@ class SnapshotWriter {
     /// std::invalid_argument for inconsistent views (size mismatch, bad or duplicate names) and
     /// OutputError when the files cannot be written (the message names the file and the
     /// operating system's reason; no half-written snapshot is left).
-    void write(Real t, long long step, std::span<const ParticleSetView> sets);
+    void write(Real t, long long step, std::span<const ParticleSetView> sets,
+               std::span<const RestartArray> restart = {});
 
     /// Number of snapshots written so far.
     std::size_t count() const { return count_; }
@@ -74,7 +84,8 @@ class SnapshotWriter {
 
     /// The snapshot as an HDF5 file image in memory (`file` names it in messages).
     std::vector<char> writeHdf5(const std::filesystem::path& file, Real t, long long step,
-                                std::span<const ParticleSetView> sets);
+                                std::span<const ParticleSetView> sets,
+                                std::span<const RestartArray> restart);
     void writeXdmf(const SnapshotEntry& latest);
 
     std::filesystem::path dir_;

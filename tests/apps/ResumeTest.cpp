@@ -10,6 +10,7 @@
 #include "core/Error.hpp"
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <fstream>
 #include <sstream>
@@ -56,6 +57,18 @@ State byId(const fs::path& file) {
     return s;
 }
 
+/// A snapshot without the /restart group, as floesph wrote them before exact restart
+/// (apps/RestartState.hpp): a copy of `from` with the group unlinked.
+fs::path withoutRestartState(const fs::path& from, const fs::path& dir) {
+    fs::create_directories(dir);
+    const fs::path to = dir / from.filename();
+    fs::copy_file(from, to);
+    const hid_t f = H5Fopen(to.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    EXPECT_GE(H5Ldelete(f, "restart", H5P_DEFAULT), 0);
+    H5Fclose(f);
+    return to;
+}
+
 } // namespace
 
 TEST(SnapshotReader, ReadsBackWhatTheWriterWrote) {
@@ -100,14 +113,16 @@ TEST(SnapshotReader, RefusesMissingAndNonHdf5Files) {
     EXPECT_THROW(SnapshotReader(tmp.path() / "text.h5"), floe::InputError);
 }
 
-TEST(Resume, FollowsTheUninterruptedRun) {
+// Exact restart from snapshots with the restart state: tests/apps/ExactRestartTest.cpp.
+TEST(Resume, FromAnOldSnapshotFollowsTheUninterruptedRun) {
     floe::test::TempDir tmp;
     const fs::path full = tmp.path() / "full", resumed = tmp.path() / "resumed";
     const auto f = writeCase(tmp.path(), damBreak(full));
     auto r = runFloesph("run " + f.string() + " --no-progress --threads 1");
     ASSERT_EQ(r.code, 0) << r.output;
+    const fs::path old = withoutRestartState(full / "snap_000002.h5", tmp.path() / "old");
     r = runFloesph("run " + f.string() + " --no-progress --threads 1 --output.dir=" +
-                   resumed.string() + " --resume " + (full / "snap_000002.h5").string());
+                   resumed.string() + " --resume " + old.string());
     ASSERT_EQ(r.code, 0) << r.output;
 
     // The resumed folder starts with the snapshot it resumed from (t = 0.02 s) and ends at
@@ -132,7 +147,7 @@ TEST(Resume, FollowsTheUninterruptedRun) {
     EXPECT_LT(dvMax, 1e-5) << "largest velocity difference " << dvMax << " m/s";
     const std::string report = readText(resumed / "run.json");
     EXPECT_NE(report.find("\"resumed_from\""), std::string::npos);
-    EXPECT_NE(report.find("snap_000002.h5"), std::string::npos);
+    EXPECT_NE(report.find("old/snap_000002.h5"), std::string::npos);
     // The probes of the resumed run start at the snapshot's time.
     const std::string probes = readText(resumed / "probes.csv");
     const auto second = probes.find('\n') + 1;
@@ -171,17 +186,4 @@ TEST(Resume, RefusesSnapshotsThatAreNotThisCases) {
         << same.output;
     EXPECT_TRUE(fs::exists(full / "snap_000004.h5"));
     EXPECT_TRUE(fs::exists(full / "run.json"));
-}
-
-TEST(Resume, IsRefusedOutsideTheFluidMode) {
-    floe::test::TempDir tmp;
-    const fs::path out = tmp.path() / "out";
-    for (const char* mode : {"solid", "coupled"}) {
-        const auto f =
-            writeCase(tmp.path(), std::string("[case]\nmode = ") + mode +
-                                      "\nt_end = 1\n[output]\ndir = " + out.string() + "\n");
-        expectInputError(runFloesph("run " + f.string() + " --resume " +
-                                    (tmp.path() / "snap_000000.h5").string()),
-                         out, {"case.ini:2", "case.mode", "--resume continues fluid runs only"});
-    }
 }

@@ -1,0 +1,54 @@
+#pragma once
+/// \file RestartState.hpp
+/// The /restart group of a snapshot (io/SnapshotWriter.hpp): everything the next step needs
+/// that the case, built again, does not give, so that `floesph run CASE --resume SNAP`
+/// continues the run bit for bit (README, "Stopping and resuming a run").
+///
+/// Arrays (1-D float64; integers and flags as exact doubles):
+///   format                 [kRestartFormat]
+///   clock                  [origin, time, Kahan compensation, output index] of the driver's
+///                          Clock: the resumed run lands on the same output times
+///   probe_next             [time the next probe line is due]
+///   fluid_<field>          every FluidParticles field in store order (position, velocity,
+///                          density, mass, pressure, acceleration, density_rate,
+///                          xsph_velocity), fluid_id, fluid_built_position (where the current
+///                          neighbour lists were built)
+///   fluid_clock            [time, steps (for the re-sort cadence), max speed, max accel]
+///   boundary<k>_position, _velocity, _acceleration, _built_position, _pressure   per
+///                          boundary set k
+///   solid_<field>          every SolidParticles field (Vec: kDim values a particle, Mat:
+///                          kDim² in Eigen's column order), solid_internal_acceleration
+///   solid_clock            [time, steps, rates valid]
+/// A snapshot without the group (written before it existed) resumes fluid runs the old,
+/// approximate way (apps/Resume.hpp).
+
+#include "apps/io/SnapshotReader.hpp"
+#include "apps/io/SnapshotWriter.hpp"
+#include "fluid/FluidSolver.hpp"
+#include "solid/SolidSolver.hpp"
+
+#include <vector>
+
+namespace floe::app {
+
+inline constexpr double kRestartFormat = 1.0;
+
+/// The driver loop's own state (apps/Run.cpp).
+struct DriverState {
+    Real clockOrigin = 0.0, time = 0.0, compensation = 0.0;
+    long long outputIndex = 0;
+    Real nextProbe = 0.0;
+};
+
+void putDriver(std::vector<io::RestartArray>& out, const DriverState& d);
+void putFluid(std::vector<io::RestartArray>& out, const FluidSolverState& s);
+void putSolid(std::vector<io::RestartArray>& out, const SolidSolverState& s);
+
+/// Read back; InputError naming the file and the array when one is missing or of the wrong
+/// length (the snapshot is then not of this case or of this version).
+DriverState getDriver(const io::SnapshotReader& r);
+/// `s` must hold the solver's state as built (its sizes are the expected ones).
+void getFluid(const io::SnapshotReader& r, FluidSolverState& s);
+void getSolid(const io::SnapshotReader& r, SolidSolverState& s);
+
+} // namespace floe::app
