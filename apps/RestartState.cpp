@@ -144,4 +144,36 @@ void getSolid(const io::SnapshotReader& r, SolidSolverState& s) {
     s.ratesValid = c[2] != 0.0;
 }
 
+void putCoupling(std::vector<io::RestartArray>& out, const CoupledStepper::Carried& c,
+                 const CouplingSums& s) {
+    put(out, "coupling_mean_velocity", c.meanVelocity);
+    put(out, "coupling_mean_acceleration", c.meanAcceleration);
+    putValues(out, "coupling_sums", {s.work, s.workExternal, s.imbalance, s.impulse});
+    std::vector<double> last(s.lastLoad.data(), s.lastLoad.data() + kDim);
+    last.push_back(static_cast<double>(s.lastSubSteps));
+    putValues(out, "coupling_last", std::move(last));
+    putValues(out, "tip_dx_t", s.tipDx.t);
+    putValues(out, "tip_dx", s.tipDx.value);
+    putValues(out, "tip_dy_t", s.tipDy.t);
+    putValues(out, "tip_dy", s.tipDy.value);
+}
+
+void getCoupling(const io::SnapshotReader& r, CoupledStepper::Carried& c, CouplingSums& s) {
+    get(r, "coupling_mean_velocity", c.meanVelocity);
+    get(r, "coupling_mean_acceleration", c.meanAcceleration);
+    const std::vector<double> v = values(r, "coupling_sums", 4);
+    s.work = v[0];
+    s.workExternal = v[1];
+    s.imbalance = v[2];
+    s.impulse = v[3];
+    const std::vector<double> last = values(r, "coupling_last", kDim + 1);
+    for (int d = 0; d < kDim; ++d)
+        s.lastLoad[d] = last[static_cast<std::size_t>(d)];
+    s.lastSubSteps = static_cast<int>(last[kDim]);
+    s.tipDx.t = r.restartArray("tip_dx_t");
+    s.tipDx.value = values(r, "tip_dx", s.tipDx.t.size());
+    s.tipDy.t = r.restartArray("tip_dy_t");
+    s.tipDy.value = values(r, "tip_dy", s.tipDy.t.size());
+}
+
 } // namespace floe::app

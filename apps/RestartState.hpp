@@ -19,11 +19,19 @@
 ///   solid_<field>          every SolidParticles field (Vec: kDim values a particle, Mat:
 ///                          kDim² in Eigen's column order), solid_internal_acceleration
 ///   solid_clock            [time, steps, rates valid]
+///   coupling_mean_velocity, coupling_mean_acceleration   the solid's averaged velocity and
+///                          relaxed averaged acceleration (CoupledStepper::Carried)
+///   coupling_sums          [interface work, external work, momentum imbalance, impulse]
+///                          since t = 0 (probes W_interface, W_external; run.json)
+///   coupling_last          [last load on the solid (kDim), its sub-steps] (the probe line)
+///   tip_dx_t, tip_dx, tip_dy_t, tip_dy   the tip series so far (Er_d in run.json)
 /// A snapshot without the group (written before it existed) resumes fluid runs the old,
 /// approximate way (apps/Resume.hpp).
 
+#include "apps/TipError.hpp"
 #include "apps/io/SnapshotReader.hpp"
 #include "apps/io/SnapshotWriter.hpp"
+#include "coupling/CoupledStepper.hpp"
 #include "fluid/FluidSolver.hpp"
 #include "solid/SolidSolver.hpp"
 
@@ -40,7 +48,20 @@ struct DriverState {
     Real nextProbe = 0.0;
 };
 
+/// The coupled run's sums since t = 0 and its last step (apps/Simulation.hpp keeps them).
+/// The sub-step counts in run.json count this run's steps, like "steps", and are not kept.
+struct CouplingSums {
+    Real work = 0.0, workExternal = 0.0, imbalance = 0.0, impulse = 0.0;
+    Vec lastLoad = Vec::Zero();
+    int lastSubSteps = 0;
+    Series tipDx, tipDy;
+};
+
 void putDriver(std::vector<io::RestartArray>& out, const DriverState& d);
+void putCoupling(std::vector<io::RestartArray>& out, const CoupledStepper::Carried& c,
+                 const CouplingSums& s);
+/// `c` must hold the stepper's arrays as built (their sizes are the expected ones).
+void getCoupling(const io::SnapshotReader& r, CoupledStepper::Carried& c, CouplingSums& s);
 void putFluid(std::vector<io::RestartArray>& out, const FluidSolverState& s);
 void putSolid(std::vector<io::RestartArray>& out, const SolidSolverState& s);
 

@@ -53,8 +53,8 @@ ResumePoint checkSolidSnapshot(const fs::path& snapshot, const SolidParticles& s
             mismatch(f, "the case builds " + std::to_string(solid.size()) + " solid particles"));
     if (!snap.hasRestart())
         throw InputError(f.string() + ": the snapshot carries no restart state (written by an "
-                                      "older floesph); solid runs resume only from snapshots "
-                                      "that do");
+                                      "older floesph); solid and coupled runs resume only "
+                                      "from snapshots that do");
     // Positions are not compared (the solid moved); the reference positions must agree.
     const std::vector<double> x0 = snap.restartArray("solid_initialPosition");
     if (x0.size() != kDim * solid.size())

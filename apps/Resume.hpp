@@ -4,7 +4,7 @@
 ///
 /// The case is built as usual (same file, same overrides as the run that wrote the snapshot)
 /// and checked against the snapshot here. A snapshot with a /restart group
-/// (apps/RestartState.hpp; fluid and solid mode) then gives the solvers and the driver loop
+/// (apps/RestartState.hpp; every mode) then gives the solvers and the driver loop
 /// their whole state and the run continues bit for bit (tests/apps/ExactRestartTest).
 /// An older snapshot without it resumes a fluid run approximately: the fluid particles take
 /// the snapshot's position, velocity and density, matched by id, and the rates the integrator

@@ -18,7 +18,7 @@ struct RunOptions {
     int threads = 0;   ///< 0: OpenMP's default (all cores)
     bool plots = true; ///< make the plots the case asks for
     bool progress = true;
-    /// A snapshot of an earlier run of the same case to continue from (fluid and solid mode;
+    /// A snapshot of an earlier run of the same case to continue from (any mode;
     /// apps/Resume.hpp). Empty: start at t = 0.
     std::filesystem::path resumeFrom;
     /// The command line's case overrides ("--section.key=value"), for the resume command an

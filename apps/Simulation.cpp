@@ -57,9 +57,6 @@ std::unique_ptr<Simulation> Simulation::build(const CaseConfig& c, const fs::pat
     if (s.mode_ != "fluid" && s.mode_ != "solid" && s.mode_ != "coupled")
         c.fail("case.mode", "unknown mode; allowed: fluid solid coupled");
     const bool hasFluid = s.mode_ != "solid", hasSolid = s.mode_ != "fluid";
-    if (!resumeFrom.empty() && s.mode_ == "coupled")
-        c.fail("case.mode", "--resume continues fluid and solid runs only (the exact restart of "
-                            "coupled runs is not built yet)");
     // A key the run would ignore is a mistake in the case: reported like an unknown key.
     if (s.mode_ != "coupled") rejectKeysOfOtherMode(c, hasSolid);
     s.settings_ = readSettings(c);
@@ -87,10 +84,11 @@ std::unique_ptr<Simulation> Simulation::build(const CaseConfig& c, const fs::pat
     if (hasFluid && hasSolid) s.readReferences(c);
     bool exact = false;
     if (!resumeFrom.empty()) {
-        s.resume_ =
-            hasFluid ? loadResumeSnapshot(resumeFrom, fluid, s.settings_.tEnd, s.settings_.outDir)
-                     : checkSolidSnapshot(resumeFrom, solid.particles, s.settings_.tEnd,
-                                          s.settings_.outDir);
+        if (hasFluid)
+            s.resume_ = loadResumeSnapshot(resumeFrom, fluid, s.settings_.tEnd, s.settings_.outDir);
+        if (hasSolid)
+            s.resume_ = checkSolidSnapshot(resumeFrom, solid.particles, s.settings_.tEnd,
+                                           s.settings_.outDir);
         exact = io::SnapshotReader(resumeFrom).hasRestart();
     }
     s.assemble(fluid, solid);
@@ -111,15 +109,32 @@ void Simulation::restore(const fs::path& snapshot) {
         getSolid(snap, st);
         solid_->restore(st);
     }
+    if (coupling_) {
+        CoupledStepper::Carried carried = coupling_->carried();
+        CouplingSums sums;
+        getCoupling(snap, carried, sums);
+        coupling_->restore(carried, d.time);
+        work_ = sums.work;
+        workExternal_ = sums.workExternal;
+        imbalance_ = sums.imbalance;
+        impulse_ = sums.impulse;
+        last_.loadOnSolid = sums.lastLoad;
+        last_.subSteps = sums.lastSubSteps;
+        tipDx_ = sums.tipDx;
+        tipDy_ = sums.tipDy;
+    }
     driver_ = d;
 }
 
 std::vector<io::RestartArray> Simulation::restartArrays(const DriverState& d) const {
     std::vector<io::RestartArray> out;
-    if (coupling_) return out;
     putDriver(out, d);
     if (fluid_) putFluid(out, fluid_->state());
     if (solid_) putSolid(out, solid_->state());
+    if (coupling_)
+        putCoupling(out, coupling_->carried(),
+                    CouplingSums{work_, workExternal_, imbalance_, impulse_, last_.loadOnSolid,
+                                 last_.subSteps, tipDx_, tipDy_});
     return out;
 }
 
@@ -199,10 +214,12 @@ void Simulation::readReferences(const CaseConfig& c) {
 }
 
 void Simulation::initialise() {
-    if (coupling_) {
+    if (driver_) {
+        // Restored: the rates and the coupling's averages came from the snapshot.
+    } else if (coupling_) {
         coupling_->initialise(0.0);
-    } else if (fluid_ && !driver_) {
-        fluid_->initialise(startTime()); // (restored runs have their rates from the snapshot)
+    } else if (fluid_) {
+        fluid_->initialise(startTime());
     }
     if (solid_)
         watch_ = BodyWatch(solid_->particles(), bodies_, tankOf(fluidSetup_),
@@ -274,11 +291,14 @@ void Simulation::sampleProbes(Real t, std::vector<Real>& out) {
               e.fluidPot, e.fluidInt, solid_->kineticEnergy(), solid_->elasticEnergy(),
               solid_->gravityPotentialEnergy(), work_, workExternal_})
             out.push_back(v);
-        if (tipDxColumn_ >= 0) {
+        // A resumed run samples again at the time of the snapshot it continues from: that
+        // point of the tip series is already there.
+        const bool again = !tipDx_.t.empty() && tipDx_.t.back() == t;
+        if (tipDxColumn_ >= 0 && !again) {
             tipDx_.t.push_back(t);
             tipDx_.value.push_back(solidValues_[static_cast<std::size_t>(tipDxColumn_)]);
         }
-        if (tipDyColumn_ >= 0) {
+        if (tipDyColumn_ >= 0 && !(!tipDy_.t.empty() && tipDy_.t.back() == t)) {
             tipDy_.t.push_back(t);
             tipDy_.value.push_back(solidValues_[static_cast<std::size_t>(tipDyColumn_)]);
         }

@@ -69,8 +69,8 @@ struct RunSummary {
 class Simulation {
   public:
     /// Read and check every key of the case and build what it holds. Throws InputError
-    /// (naming the file, line and key); writes nothing. `resumeFrom`: a snapshot of a fluid or
-    /// solid run of this case to continue from (apps/Resume.hpp), or empty.
+    /// (naming the file, line and key); writes nothing. `resumeFrom`: a snapshot of a run of
+    /// this case to continue from (apps/Resume.hpp), or empty.
     static std::unique_ptr<Simulation> build(const CaseConfig& c,
                                              const std::filesystem::path& resumeFrom = {});
 
@@ -82,8 +82,7 @@ class Simulation {
     long long startStep() const { return resume_ ? resume_->step : 0; }
     /// The driver loop's clock and probe schedule to continue with, when resumed exactly.
     const std::optional<DriverState>& driverState() const { return driver_; }
-    /// The /restart arrays of a snapshot taken now (apps/RestartState.hpp); empty in coupled
-    /// mode, whose exact restart is not built yet.
+    /// The /restart arrays of a snapshot taken now (apps/RestartState.hpp).
     std::vector<io::RestartArray> restartArrays(const DriverState& d) const;
 
     /// Evaluate the initial rates (fluid) and fill the interface layer (coupling).

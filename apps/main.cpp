@@ -24,8 +24,8 @@ namespace {
 const char* kUsage = R"(usage:
   floesph run CASE.ini [--section.key=value ...] [--threads N] [--no-plots] [--no-progress]
                     [--resume OUTDIR/snap_NNNNNN.h5]
-                        continue a fluid or solid run from one of its snapshots, bit for
-                        bit (same case, overrides and --threads; another output.dir)
+                        continue a run (any mode) from one of its snapshots, bit for bit
+                        (same case, overrides and --threads; another output.dir)
   floesph compare CASE.ini [--schemes a,b,...|all] [--section.key=value ...] [--threads N]
                         [--no-plots] [--no-progress]
                         run a coupled case once per interface scheme and tabulate them

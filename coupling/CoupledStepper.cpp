@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace floe {
 
@@ -98,6 +99,15 @@ void CoupledStepper::initialise(Real t0) {
     scheme_->fillDummyLayer(state(0.0), dummy_);
     fluid_.initialise(t0);
     clock_ = SubCycleClock(t0);
+}
+
+void CoupledStepper::restore(const Carried& c, Real t) {
+    if (c.meanVelocity.size() != meanVelocity_.size() ||
+        c.meanAcceleration.size() != meanAcceleration_.size())
+        throw std::invalid_argument("CoupledStepper::restore: the state is of another case");
+    meanVelocity_ = c.meanVelocity;
+    meanAcceleration_ = c.meanAcceleration;
+    clock_ = SubCycleClock(t);
 }
 
 CoupledStepReport CoupledStepper::step(Real dt) {

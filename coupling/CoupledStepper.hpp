@@ -77,6 +77,18 @@ class CoupledStepper {
     /// Fill the dummy layer and initialise the fluid at t0.
     void initialise(Real t0 = 0.0);
 
+    /// What a coupled step carries over to the next beyond the two solvers' own states: the
+    /// solid's averaged velocity and the relaxed averaged acceleration the dummy layer and
+    /// the schemes see (everything else is rebuilt at the start of each step).
+    struct Carried {
+        Field<Vec> meanVelocity, meanAcceleration;
+    };
+    Carried carried() const { return {meanVelocity_, meanAcceleration_}; }
+    /// Instead of initialise(), after both solvers were restored: continue from `c` (taken by
+    /// carried() of a stepper of the same case; std::invalid_argument otherwise) at time t.
+    /// The sub-cycle clock starts again at t (it counts this run's steps).
+    void restore(const Carried& c, Real t);
+
     /// The fluid's stable step (the solid is sub-cycled within it).
     Real stableTimeStep() const { return fluid_.stableTimeStep(); }
     int subStepsFor(Real dt) const { return subStepCount(dt, solid_.stableTimeStep()); }

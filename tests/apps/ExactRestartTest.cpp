@@ -3,7 +3,8 @@
 /// snapshot (the particle sets and the /restart state) is equal, and probes.csv is the same
 /// byte for byte after the snapshot's time. Fluid mode (the small dam break, from an output
 /// snapshot and from the snapshot an interrupted run wrote between output times) and solid
-/// mode (a small cantilever under a ramped point load). Coupled runs are refused.
+/// mode (a small cantilever under a ramped point load) and coupled mode (a moored floe under a
+/// point load; a gate with each of the five interface schemes).
 
 #include "ChildRun.hpp"
 #include "FloesphRunner.hpp"
@@ -171,12 +172,45 @@ TEST(ExactRestart, SolidRunUnderALoadResumedEndsBitForBit) {
                       resumed / "snap_000003.h5");
 }
 
-TEST(ExactRestart, CoupledRunsAreRefusedForNow) {
+TEST(ExactRestart, CoupledFloeWithMooringAndLoadResumedEndsBitForBit) {
     floe::test::TempDir tmp("exact");
-    const fs::path out = tmp.path() / "out";
-    const auto f = writeCase(
-        tmp.path(), "[case]\nmode = coupled\nt_end = 1\n[output]\ndir = " + out.string() + "\n");
-    floe::test::expectInputError(
-        runFloesph("run " + f.string() + " --resume " + (tmp.path() / "snap_000000.h5").string()),
-        out, {"case.ini:2", "case.mode", "not built yet"});
+    const fs::path full = tmp.path() / "full", resumed = tmp.path() / "resumed";
+    // FloeCliTest's tiny floe: carved out of the water, moored, under a ramped point load.
+    std::ostringstream s;
+    s << "[case]\nmode = coupled\ndx = 0.01\nt_end = 0.006\nkappa = 1.5\n[fluid]\n"
+         "u_max = 1.0\n[geometry]\ntank = 0 0 0.4 0.2\nfluid_block = 0 0 0.4 0.1\n[solid]\n"
+         "rho0 = 500\nE = 1e6\nnu = 0.3\ndx = 0.005\nplate = 0.15 0.08 0.25 0.11\n"
+         "[mooring]\nline = 0.1525 0.0825 0.0 0.0 100 0.5\n[load]\npoint = 0.2 0.11 0 -1 0.002\n"
+         "[probes]\nprobe = heave heave\nprobe = flexure_mid flexure 0.2\n"
+         "probe = tension mooring_tension 1\ninterval = 0.0002\n[output]\ndir = "
+      << full.string() << "\nsnapshot_interval = 0.002\n";
+    const auto f = writeCase(tmp.path(), s.str());
+    const auto r = runFloesph("run " + f.string() + " --no-progress --threads 1");
+    ASSERT_EQ(r.code, 0) << r.output;
+    expectExactResume(f, full, full / "snap_000001.h5", resumed, full / "snap_000003.h5",
+                      resumed / "snap_000002.h5");
+}
+
+TEST(ExactRestart, CoupledGateResumedEndsBitForBitWithEveryScheme) {
+    for (const char* scheme : {"zhang2019", "antoci2007", "amini2011", "paredes2013", "he2017"}) {
+        SCOPED_TRACE(scheme);
+        floe::test::TempDir tmp("exact");
+        const fs::path full = tmp.path() / "full", resumed = tmp.path() / "resumed";
+        // CoupledCliTest's tiny gate: a water column behind a clamped rubber gate.
+        std::ostringstream s;
+        s << "[case]\nmode = coupled\ndx = 0.005\nt_end = 0.003\nkappa = 1.5\n[fluid]\n"
+             "u_max = 1.1\n[geometry]\ntank = 0 0 0.2 0.1\nfluid_block = 0 0 0.04 0.06\n"
+             "wall_block = 0.04 0.04 0.06 0.08\n[solid]\nrho0 = 1100\nE = 1e6\nnu = 0.4\n"
+             "dx = 0.0025\nplate = 0.04 0 0.05 0.04\nclamp = 0.04 0.035 0.05 0.04\n"
+             "[coupling]\nscheme = "
+          << scheme
+          << "\n[probes]\nprobe = tip_dx tip_dx 0.045 0\nprobe = tip_dy tip_dy 0.045 0\n"
+             "interval = 0.0001\n[output]\ndir = "
+          << full.string() << "\nsnapshot_interval = 0.001\n";
+        const auto f = writeCase(tmp.path(), s.str());
+        const auto r = runFloesph("run " + f.string() + " --no-progress --threads 1");
+        ASSERT_EQ(r.code, 0) << r.output;
+        expectExactResume(f, full, full / "snap_000001.h5", resumed, full / "snap_000003.h5",
+                          resumed / "snap_000002.h5");
+    }
 }
