@@ -126,9 +126,15 @@ TEST(ExactRestart, FluidRunInterruptedBetweenOutputTimesResumesBitForBit) {
     floe::test::TempDir tmp("exact");
     const fs::path full = tmp.path() / "full", stopped = tmp.path() / "stopped";
     const fs::path resumed = tmp.path() / "resumed";
-    const auto f = writeCase(tmp.path(), damBreak(full, "0.3"));
+    // Still water (it runs for ever, so the run is still going when the signal comes),
+    // snapshots every 0.05 s to t_end = 0.5 s.
+    std::string text = damBreak(full, "0.5");
+    floe::test::replace(text, "fluid_block = 0 0 0.08 0.16", "fluid_block = 0 0 0.3 0.12");
+    floe::test::replace(text, "snapshot_interval = 0.01", "snapshot_interval = 0.05");
+    const auto f = writeCase(tmp.path(), text);
     ASSERT_EQ(runFloesph("run " + f.string() + " --no-progress --threads 1").code, 0);
-    // The same run, stopped by SIGINT wherever it happens to be after its second snapshot.
+    // The same run, stopped by SIGINT wherever it happens to be after its second snapshot
+    // (t = 0.1 s; the signal comes a few steps later, between output times).
     floe::test::ChildRun run("run " + f.string() +
                                  " --no-progress --threads 1 --output.dir=" + stopped.string(),
                              tmp.path() / "log.txt");
@@ -141,14 +147,14 @@ TEST(ExactRestart, FluidRunInterruptedBetweenOutputTimesResumesBitForBit) {
         ++n;
     const fs::path snap = stopped / floe::io::SnapshotWriter::fileName(n - 1);
     // The resumed run lands on the uninterrupted run's output times: its last snapshot is the
-    // state at t_end = 0.3 s, the full run's snap_000030.
+    // state at t_end = 0.5 s, the full run's snap_000010.
     const auto r = runFloesph("run " + f.string() + " --no-progress --threads 1 --output.dir=" +
                               resumed.string() + " --resume " + snap.string());
     ASSERT_EQ(r.code, 0) << r.output;
     std::size_t m = 0;
     while (fs::exists(resumed / floe::io::SnapshotWriter::fileName(m)))
         ++m;
-    expectSameSnapshot(full / "snap_000030.h5",
+    expectSameSnapshot(full / "snap_000010.h5",
                        resumed / floe::io::SnapshotWriter::fileName(m - 1));
     const double t = floe::io::SnapshotReader(snap).time();
     const std::string a = probesAfter(full / "probes.csv", t);

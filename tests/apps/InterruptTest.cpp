@@ -27,12 +27,13 @@ using floe::test::writeCase;
 
 namespace {
 
-/// The small dam break of ResumeTest (8 × 16 particles), snapshots every 0.01 s; t_end comes
-/// from the command line, long enough that the run is still going when the signal comes.
-std::string damBreak(const fs::path& out) {
+/// Water at rest 0.12 m deep (30 × 12 particles), snapshots every 0.01 s; t_end comes from the
+/// command line, long enough that the run is still going when the signal comes (still water
+/// runs for ever; a dam break this small blows up after about half a second).
+std::string stillWater(const fs::path& out) {
     std::ostringstream s;
     s << "[case]\ndx = 0.01\nt_end = 0.04\n[fluid]\nu_max = 1.0\n[geometry]\n"
-         "tank = 0 0 0.3 0.3\nfluid_block = 0 0 0.08 0.16\n[probes]\nprobe = front front 0 0\n"
+         "tank = 0 0 0.3 0.3\nfluid_block = 0 0 0.3 0.12\n[probes]\nprobe = front front 0 0\n"
          "interval = 0.002\n[output]\ndir = "
       << out.string() << "\nsnapshot_interval = 0.01\n";
     return s.str();
@@ -59,7 +60,7 @@ TEST(Interrupt, FirstSignalStopsAfterTheStepWithASnapshotToResumeFrom) {
         SCOPED_TRACE(sig == SIGINT ? "SIGINT" : "SIGTERM");
         floe::test::TempDir tmp("interrupt");
         const fs::path out = tmp.path() / "out";
-        const auto f = writeCase(tmp.path(), damBreak(out));
+        const auto f = writeCase(tmp.path(), stillWater(out));
         ChildRun run("run " + f.string() + " --case.t_end=5 --no-progress --threads 1",
                      tmp.path() / "log.txt");
         ASSERT_TRUE(run.started());
@@ -106,7 +107,7 @@ TEST(Interrupt, FirstSignalStopsAfterTheStepWithASnapshotToResumeFrom) {
 TEST(Interrupt, SecondSignalAbortsAtOnceLeavingCompleteFiles) {
     floe::test::TempDir tmp("interrupt2");
     const fs::path out = tmp.path() / "out";
-    const auto f = writeCase(tmp.path(), damBreak(out));
+    const auto f = writeCase(tmp.path(), stillWater(out));
     ChildRun run("run " + f.string() + " --case.t_end=5 --no-progress --threads 1",
                  tmp.path() / "log.txt");
     ASSERT_TRUE(waitForFile(out / "snap_000001.h5", run)) << readText(tmp.path() / "log.txt");
