@@ -140,7 +140,7 @@ std::string shellWord(const std::string& s) {
 
 std::string resumeCommand(const fs::path& caseFile, const RunOptions& options, int threads,
                           const fs::path& outDir, const fs::path& snapshot) {
-    std::string cmd = "floesph run " + shellWord(caseFile.string());
+    std::string cmd = "floesph run " + shellWord(fs::absolute(caseFile).string());
     for (const auto& o : options.overrides)
         if (o.rfind("--output.dir=", 0) != 0) cmd += " " + shellWord(o);
     fs::path dir = outDir;
