@@ -1,10 +1,10 @@
 #pragma once
 /// \file RestartState.hpp
-/// The /restart group of a snapshot (io/SnapshotWriter.hpp): everything the next step needs
-/// that the case, built again, does not give, so that `floesph run CASE --resume SNAP`
-/// continues the run bit for bit (README, "Stopping and resuming a run").
+/// The restart state in a snapshot (datasets /restart_<name>, io/SnapshotWriter.hpp): everything
+/// the next step needs that the case, built again, does not give, so that `floesph run CASE
+/// --resume SNAP` continues the run bit for bit (README, "Stopping and resuming a run").
 ///
-/// Arrays (1-D float64; integers and flags as exact doubles):
+/// Arrays (each /restart_<name>, 1-D float64; integers and flags as exact doubles):
 ///   format                 [kRestartFormat]
 ///   clock                  [origin, time, Kahan compensation, output index] of the driver's
 ///                          Clock: the resumed run lands on the same output times
@@ -25,7 +25,7 @@
 ///                          since t = 0 (probes W_interface, W_external; run.json)
 ///   coupling_last          [last load on the solid (kDim), its sub-steps] (the probe line)
 ///   tip_dx_t, tip_dx, tip_dy_t, tip_dy   the tip series so far (Er_d in run.json)
-/// A snapshot without the group (written before it existed) resumes fluid runs the old,
+/// A snapshot without them (written before they existed) resumes fluid runs the old,
 /// approximate way (apps/Resume.hpp).
 
 #include "apps/TipError.hpp"

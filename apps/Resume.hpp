@@ -3,7 +3,7 @@
 /// `floesph run CASE --resume SNAPSHOT`: continue a run from one of its snapshots.
 ///
 /// The case is built as usual (same file, same overrides as the run that wrote the snapshot)
-/// and checked against the snapshot here. A snapshot with a /restart group
+/// and checked against the snapshot here. A snapshot with the restart state
 /// (apps/RestartState.hpp; every mode) then gives the solvers and the driver loop
 /// their whole state and the run continues bit for bit (tests/apps/ExactRestartTest).
 /// An older snapshot without it resumes a fluid run approximately: the fluid particles take

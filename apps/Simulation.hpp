@@ -82,7 +82,7 @@ class Simulation {
     long long startStep() const { return resume_ ? resume_->step : 0; }
     /// The driver loop's clock and probe schedule to continue with, when resumed exactly.
     const std::optional<DriverState>& driverState() const { return driver_; }
-    /// The /restart arrays of a snapshot taken now (apps/RestartState.hpp).
+    /// The restart arrays of a snapshot taken now (apps/RestartState.hpp).
     std::vector<io::RestartArray> restartArrays(const DriverState& d) const;
 
     /// Evaluate the initial rates (fluid) and fill the interface layer (coupling).
@@ -123,8 +123,8 @@ class Simulation {
     RunSettings settings_;
     std::vector<std::string> warnings_;
     std::optional<ResumePoint> resume_;
-    std::optional<DriverState> driver_; ///< set when resumed from a /restart group
-    /// Read the /restart group into the assembled solvers.
+    std::optional<DriverState> driver_; ///< set when resumed from a restart state
+    /// Read the restart state into the assembled solvers.
     void restore(const std::filesystem::path& snapshot);
 
     // The water, when the case has one.

@@ -1,6 +1,7 @@
 #include "apps/io/SnapshotReader.hpp"
 
 #include "apps/io/Hdf5Handle.hpp"
+#include "apps/io/SnapshotWriter.hpp"
 #include "core/Error.hpp"
 
 #include <hdf5.h>
@@ -90,12 +91,12 @@ std::vector<double> SnapshotReader::dataset(const std::string& set, const std::s
 }
 
 bool SnapshotReader::hasRestart() const {
-    return hasSet("restart");
+    return hasSet(std::string(kRestartPrefix) + "format");
 }
 
 std::vector<double> SnapshotReader::restartArray(const std::string& name) const {
     const QuietHdf5 quiet;
-    const std::string path = "restart/" + name;
+    const std::string path = kRestartPrefix + name;
     const std::string where = file_.string() + ":/" + path;
     if (!hasRestart() || H5Lexists(id_, path.c_str(), H5P_DEFAULT) <= 0)
         throw InputError(file_.string() + ": the snapshot has no restart array '/" + path +

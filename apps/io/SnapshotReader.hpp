@@ -32,9 +32,9 @@ class SnapshotReader {
     /// An N×3 float64 dataset of `set` (the z column dropped in 2-D).
     Field<Vec> vector(const std::string& set, const std::string& name) const;
 
-    /// Whether the snapshot carries the /restart group (SnapshotWriter.hpp).
+    /// Whether the snapshot carries the restart state (SnapshotWriter.hpp).
     bool hasRestart() const;
-    /// The 1-D array /restart/<name> (InputError when absent).
+    /// The 1-D array /restart_<name> (InputError when absent).
     std::vector<double> restartArray(const std::string& name) const;
 
   private:

@@ -212,14 +212,12 @@ std::vector<char> SnapshotWriter::writeHdf5(const fs::path& file, Real t, long l
         for (const auto& [field, values] : s.vectors)
             writeDataset(group.get(), field, values.size(), 3, padTo3(values, buffer_), groupPath);
     }
-    if (!restart.empty()) {
-        const std::string groupPath = where + ":/restart";
-        Handle group(H5Gcreate2(h5.get(), "restart", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                     H5Gclose, "group " + groupPath);
-        for (const RestartArray& a : restart) {
-            checkName(a.name, "restart array");
-            writeDataset(group.get(), a.name, a.values.size(), 0, a.values.data(), groupPath);
-        }
+    // Datasets at the root, not a group: readers that take every root group for a particle
+    // set (post/floesph_post.py) see no change.
+    for (const RestartArray& a : restart) {
+        checkName(a.name, "restart array");
+        writeDataset(h5.get(), std::string(kRestartPrefix) + a.name, a.values.size(), 0,
+                     a.values.data(), where + ":");
     }
     check(H5Fflush(h5.get(), H5F_SCOPE_GLOBAL), "flush " + where);
     const ssize_t size = H5Fget_file_image(h5.get(), nullptr, 0);

@@ -8,9 +8,9 @@
 ///     position   N×3 float64 (z = 0 in 2-D so that ParaView shows the points)
 ///     <scalar>   N   float64
 ///     <vector>   N×3 float64 (z = 0 in 2-D)
-///   /restart/    (when the run gives it) the state an exact restart needs beyond the sets
-///     <name>     1-D float64, one array per item (apps/RestartState.hpp says what is there);
-///                not listed in the XDMF sidecar
+///   /restart_<name>   (when the run gives them) the state an exact restart needs beyond the
+///                sets: 1-D float64 datasets at the root, one per item (apps/RestartState.hpp
+///                says what is there); not groups, so not particle sets, and not in the sidecar
 /// `particles.xmf` is an XDMF 2 temporal collection with one spatial collection per snapshot and
 /// one Polyvertex grid per non-empty set.
 
@@ -33,7 +33,9 @@ struct ParticleSetView {
     std::vector<std::pair<std::string, std::span<const Vec>>> vectors;  ///< per-particle
 };
 
-/// One named array of the /restart group: integers are stored as doubles (exact below 2^53).
+/// One named array of the restart state, written as /restart_<name>: integers are stored as
+/// doubles (exact below 2^53).
+inline constexpr const char* kRestartPrefix = "restart_";
 struct RestartArray {
     std::string name;
     std::vector<double> values;

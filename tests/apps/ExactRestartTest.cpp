@@ -1,6 +1,6 @@
 /// Exact restart (issue 16 item 1): a run continued with `floesph run CASE --resume SNAP` ends
 /// bit for bit where the uninterrupted run ends, same thread count: every dataset of the last
-/// snapshot (the particle sets and the /restart state) is equal, and probes.csv is the same
+/// snapshot (the particle sets and the restart_* state) is equal, and probes.csv is the same
 /// byte for byte after the snapshot's time. Fluid mode (the small dam break, from an output
 /// snapshot and from the snapshot an interrupted run wrote between output times) and solid
 /// mode (a small cantilever under a ramped point load) and coupled mode (a moored floe under a

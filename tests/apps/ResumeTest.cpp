@@ -15,6 +15,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using floe::Field;
@@ -57,14 +58,23 @@ State byId(const fs::path& file) {
     return s;
 }
 
-/// A snapshot without the /restart group, as floesph wrote them before exact restart
-/// (apps/RestartState.hpp): a copy of `from` with the group unlinked.
+/// A snapshot without the restart state, as floesph wrote them before exact restart
+/// (apps/RestartState.hpp): a copy of `from` with the restart_* datasets unlinked.
 fs::path withoutRestartState(const fs::path& from, const fs::path& dir) {
     fs::create_directories(dir);
     const fs::path to = dir / from.filename();
     fs::copy_file(from, to);
     const hid_t f = H5Fopen(to.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    EXPECT_GE(H5Ldelete(f, "restart", H5P_DEFAULT), 0);
+    std::vector<std::string> names;
+    auto collect = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+        if (std::string(name).rfind("restart_", 0) == 0)
+            static_cast<std::vector<std::string>*>(out)->push_back(name);
+        return 0;
+    };
+    H5Literate(f, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names);
+    EXPECT_GT(names.size(), 10u);
+    for (const std::string& n : names)
+        EXPECT_GE(H5Ldelete(f, n.c_str(), H5P_DEFAULT), 0) << n;
     H5Fclose(f);
     return to;
 }
