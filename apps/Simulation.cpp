@@ -293,12 +293,13 @@ void Simulation::sampleProbes(Real t, std::vector<Real>& out) {
             out.push_back(v);
         // A resumed run samples again at the time of the snapshot it continues from: that
         // point of the tip series is already there.
-        const bool again = !tipDx_.t.empty() && tipDx_.t.back() == t;
-        if (tipDxColumn_ >= 0 && !again) {
+        const bool againDx = !tipDx_.t.empty() && tipDx_.t.back() == t;
+        const bool againDy = !tipDy_.t.empty() && tipDy_.t.back() == t;
+        if (tipDxColumn_ >= 0 && !againDx) {
             tipDx_.t.push_back(t);
             tipDx_.value.push_back(solidValues_[static_cast<std::size_t>(tipDxColumn_)]);
         }
-        if (tipDyColumn_ >= 0 && !(!tipDy_.t.empty() && tipDy_.t.back() == t)) {
+        if (tipDyColumn_ >= 0 && !againDy) {
             tipDy_.t.push_back(t);
             tipDy_.value.push_back(solidValues_[static_cast<std::size_t>(tipDyColumn_)]);
         }
