@@ -156,6 +156,13 @@ void putCoupling(std::vector<io::RestartArray>& out, const CoupledStepper::Carri
     putValues(out, "tip_dx", s.tipDx.value);
     putValues(out, "tip_dy_t", s.tipDy.t);
     putValues(out, "tip_dy", s.tipDy.value);
+    std::vector<double> columns;
+    for (const auto& [column, series] : s.references) {
+        columns.push_back(static_cast<double>(column));
+        putValues(out, "reference" + std::to_string(column) + "_t", series.t);
+        putValues(out, "reference" + std::to_string(column), series.value);
+    }
+    putValues(out, "reference_columns", std::move(columns));
 }
 
 void getCoupling(const io::SnapshotReader& r, CoupledStepper::Carried& c, CouplingSums& s) {
@@ -174,6 +181,12 @@ void getCoupling(const io::SnapshotReader& r, CoupledStepper::Carried& c, Coupli
     s.tipDx.value = values(r, "tip_dx", s.tipDx.t.size());
     s.tipDy.t = r.restartArray("tip_dy_t");
     s.tipDy.value = values(r, "tip_dy", s.tipDy.t.size());
+    // `s.references` holds the case's columns: each must be in the snapshot.
+    for (auto& [column, series] : s.references) {
+        const std::string name = "reference" + std::to_string(column);
+        series.t = r.restartArray(name + "_t");
+        series.value = values(r, name, series.t.size());
+    }
 }
 
 } // namespace floe::app

@@ -24,7 +24,9 @@
 ///   coupling_sums          [interface work, external work, momentum imbalance, impulse]
 ///                          since t = 0 (probes W_interface, W_external; run.json)
 ///   coupling_last          [last load on the solid (kDim), its sub-steps] (the probe line)
-///   tip_dx_t, tip_dx, tip_dy_t, tip_dy   the tip series so far (Er_d in run.json)
+///   tip_dx_t, tip_dx, tip_dy_t, tip_dy   the tip series so far (peaks in run.json)
+///   reference_columns      [solid probe columns compared with references], and per column C
+///                          reference<C>_t, reference<C>: its samples so far (Er_d)
 /// A snapshot without them (written before they existed) resumes fluid runs the old,
 /// approximate way (apps/Resume.hpp).
 
@@ -35,6 +37,7 @@
 #include "fluid/FluidSolver.hpp"
 #include "solid/SolidSolver.hpp"
 
+#include <map>
 #include <vector>
 
 namespace floe::app {
@@ -55,6 +58,8 @@ struct CouplingSums {
     Vec lastLoad = Vec::Zero();
     int lastSubSteps = 0;
     Series tipDx, tipDy;
+    /// TipReferences::recorded(): the samples compared with the references, per probe column.
+    std::map<std::size_t, Series> references;
 };
 
 void putDriver(std::vector<io::RestartArray>& out, const DriverState& d);

@@ -3,7 +3,7 @@
 (Z19 §5.2, Figs. 13-14).
 
     /usr/bin/python3 post/plot_floe_kinematics.py OUTDIR [--periods 5]
-        [--incident stokes|GAUGE] [--incident-run OTHER_OUTDIR] [--incident-gauge GAUGE]
+        [--incident stokes|GAUGE] [--incident-run OTHER_OUTDIR] [--incident-gauge GAUGE] [--end T]
         [--surge surge] [--heave heave] [--pitch pitch] [--strict]
 
 Reads OUTDIR/probes.csv (t, surge, heave [m, displacement of the floe's mass centroid], pitch
@@ -19,13 +19,17 @@ incident amplitude is (--incident)
                      --incident-run (the same tank without the floe), or of this run when no
                      --incident-run is given (--incident-gauge GAUGE is the same as --incident
                      GAUGE).
+--end T analyses the N periods ending at T instead of the record's last ones.
 Drift velocity = the surge trend's slope / the celerity c. Also reported (NUMERICS §6): the
 mean of (successive surge peak displacement) / (time between them) over the window.
 
 Small-floe theory (post/theory/linear_floe.py): heave RAO 1, surge RAO coth(kd), drift = the
 surface Stokes drift u_s(0)/c = (ka)^2 cosh(2kd)/(2 sinh^2 kd) (Z19 (31)). Targets: heave RAO
 within 10 % of 1, surge RAO within 15 % of coth(kd), drift between 0.8 and 3 Stokes drifts.
-Pitch is reported as amplitude / (k a) (the wave slope), with no target.
+Pitch is reported as amplitude / (k a) (the wave slope), with no target. Also reported, not a
+target: the drift over the closed-tank surface drift u_s(0) - Q/d, what a surface water particle
+of a tank closed at both ends drifts at once the return current carries the waves' mass
+transport Q back (post/theory/linear_floe.py).
 
 Writes OUTDIR/floe_kinematics.png (surge, heave, pitch time series with the fits, like Z19
 Fig. 13), OUTDIR/floe_kinematics_errors.md and OUTDIR/floe_kinematics_errors.csv. Exit status 2
@@ -85,8 +89,9 @@ def peak_drift(t, x, period):
     return float(np.mean(np.diff(pk[:, 1]) / np.diff(pk[:, 0])))
 
 
-def analyse(outdir, periods=5, incident="stokes", incident_run=None, names=None):
-    """Fits, RAOs, drift and the theory of the run in outdir. Returns a dict."""
+def analyse(outdir, periods=5, incident="stokes", incident_run=None, names=None, t_end=None):
+    """Fits, RAOs, drift and the theory of the run in outdir over the `periods` whole periods
+    ending at t_end (default: the record's end). Returns a dict."""
     names = {"surge": "surge", "heave": "heave", "pitch": "pitch", **(names or {})}
     if periods < 1:
         raise fa.PostError("--periods must be >= 1")
@@ -100,7 +105,7 @@ def analyse(outdir, periods=5, incident="stokes", incident_run=None, names=None)
                                f"{', '.join(probes)}")
     T, omega, k, d, c = (float(wave[q]) for q in ("period", "omega", "wavenumber", "depth", "celerity"))
     t = probes["t"]
-    t0, t1, mask = fa.last_periods(t, T, periods)
+    t0, t1, mask = fa.last_periods(t, T, periods, t_end)
     tw = t[mask]
     fits = {
         "surge": fa.harmonic_fit(tw, probes[names["surge"]][mask], omega, trend=True),
@@ -118,6 +123,9 @@ def analyse(outdir, periods=5, incident="stokes", incident_run=None, names=None)
     surge_th = lf.surge_rao(k, d)
     stokes = lf.stokes_drift(a, omega, k, d) / c
     ratio = drift / stokes
+    # not a target: what a surface particle of a closed tank drifts at (the return current
+    # carries the waves' mass transport back; post/theory/linear_floe.py)
+    closed = lf.closed_tank_drift(a, omega, k, d) / c
     moorings = {n: (float(np.mean(v[mask])), float(np.max(v[mask])))
                 for n, v in probes.items() if n.startswith("mooring_tension")}
     return {
@@ -127,6 +135,7 @@ def analyse(outdir, periods=5, incident="stokes", incident_run=None, names=None)
         "mask": mask, "heave_rao": heave_rao, "surge_rao": surge_rao, "pitch_rao": pitch_rao,
         "drift_over_c": drift, "drift_peaks_over_c": drift_peaks, "surge_rao_theory": surge_th,
         "stokes_over_c": stokes, "drift_ratio": ratio, "moorings": moorings,
+        "closed_tank_over_c": closed, "closed_tank_ratio": drift / closed,
         "pass_heave": abs(heave_rao - 1.0) <= HEAVE_TOL,
         "pass_surge": abs(surge_rao / surge_th - 1.0) <= SURGE_TOL,
         "pass_drift": DRIFT_RANGE[0] <= ratio <= DRIFT_RANGE[1],
@@ -148,6 +157,9 @@ def table_rows(r):
          f"{r['drift_ratio']:.2f} x Stokes", f"{DRIFT_RANGE[0]}-{DRIFT_RANGE[1]} x Stokes",
          verdict(r["pass_drift"])),
         ("drift / c (surge peaks)", f"{r['drift_peaks_over_c']:.5f}", "", "", "", ""),
+        ("drift / c (trend)", f"{r['drift_over_c']:.5f}",
+         f"{r['closed_tank_over_c']:.5f} (closed tank u_s(0) - Q/d)",
+         f"{r['closed_tank_ratio']:.2f} x closed tank", "(not a target)", ""),
         ("pitch / (k a)", f"{r['pitch_rao']:.4f}", "", "", "", ""),
     ]
 
@@ -200,6 +212,9 @@ def add_incident_arguments(ap, probe_names=True):
                     help="elevation gauge for the incident amplitude (same as --incident GAUGE)")
     ap.add_argument("--incident-run", default=None,
                     help="output folder of the tank without the floe, holding the gauge")
+    ap.add_argument("--end", type=float, default=None,
+                    help="end of the analysed window [s] (default: the record's end); e.g. to "
+                         "measure before a tank's return flow reaches the floe")
     if probe_names:
         ap.add_argument("--surge", default="surge", help="surge probe name (default surge)")
         ap.add_argument("--heave", default="heave", help="heave probe name (default heave)")
@@ -224,7 +239,7 @@ def main(argv=None):
         if not os.path.isdir(args.outdir):
             raise fa.PostError(f"no output folder {args.outdir}")
         r = analyse(args.outdir, args.periods, incident_choice(args), args.incident_run,
-                    {"surge": args.surge, "heave": args.heave, "pitch": args.pitch})
+                    {"surge": args.surge, "heave": args.heave, "pitch": args.pitch}, args.end)
         png = write_outputs(r, args.outdir)
     except (fa.PostError, OSError, KeyError, ValueError) as e:
         fp.fail(str(e))

@@ -10,6 +10,7 @@ import unittest
 import numpy as np
 
 import floe_analysis as fa
+import floesph_post as fp
 import plot_floe_drift
 import plot_floe_flexure
 import plot_floe_kinematics
@@ -100,6 +101,24 @@ class KinematicsTest(TempDirTest):
         for name in ("floe_kinematics.png", "floe_kinematics_errors.md", "floe_kinematics_errors.csv"):
             self.assertTrue(os.path.isfile(os.path.join(folder, name)), name)
 
+    def test_window_ending_earlier(self):
+        # the drift reverses at t = 5 s: the last 5 periods (5.6-9.6 s) see the late one, the 5
+        # ending at 5 s the early one
+        folder = os.path.join(self.tmp, "late")
+        wave, U = self.make_run(folder, drift=1.0)
+        cols = fp.read_probes(folder)
+        t = cols["t"]
+        cols["surge"] = cols["surge"] + np.where(t > 5.0, -2.0 * U * (t - 5.0), 0.0)
+        syn.write_probes(folder, cols)
+        late = plot_floe_kinematics.analyse(folder, 5)
+        early = plot_floe_kinematics.analyse(folder, 5, t_end=5.0)
+        self.assertAlmostEqual(early["drift_ratio"], 1.0, places=8)
+        self.assertAlmostEqual(late["drift_ratio"], -1.0, places=8)
+        self.assertAlmostEqual(early["t_end"], 5.0, places=12)
+        rc, text = quiet(plot_floe_kinematics.main, [folder, "--end", "5"])
+        self.assertEqual(rc, 0, text)
+        self.assertIn("window t = 1-5 s", text)
+
     def test_misses_are_reported(self):
         folder = os.path.join(self.tmp, "bad")
         self.make_run(folder, heave=1.3, surge=0.7, drift=5.0)
@@ -158,6 +177,27 @@ class KinematicsTest(TempDirTest):
         res = plot_floe_drift.gather(runs)
         np.testing.assert_allclose([r["drift_ratio"] for r in res], [1.0, 1.5, 2.0], rtol=1e-8)
         self.assertTrue(res[0]["ka"] < res[1]["ka"] < res[2]["ka"])
+
+    def test_drift_runs_paired_with_their_own_tank(self):
+        # two wave heights, each floe run with its own no-floe tank whose gauge gives a
+        specs, amps = [], (0.004, 0.013)
+        for i, (fac, amp) in enumerate(zip((0.5, 1.5), amps)):
+            floe, tank = (os.path.join(self.tmp, f"{n}{i}") for n in ("floe", "tank"))
+            self.make_run(floe, a_fac=fac)
+            self.make_run(tank, a_fac=fac, extra=lambda t, om, amp=amp: {"eta_floe": amp * np.cos(om * t)})
+            specs.append(f"{floe}:{tank}")
+        res = plot_floe_drift.gather(specs, incident="eta_floe")
+        np.testing.assert_allclose([r["a"] for r in res], amps, rtol=1e-10)
+        # the closed-tank surface drift is below the Stokes drift by the return current Q/d
+        for r in res:
+            q = lf.mass_transport(r["a"], r["omega"], r["k"], r["depth"])
+            self.assertAlmostEqual(r["stokes_over_c"] - r["closed_tank_over_c"],
+                                   q / r["depth"] / r["celerity"], places=14)
+        rc, text = quiet(plot_floe_drift.main, specs + ["--incident-gauge", "eta_floe", "--out", self.tmp])
+        self.assertEqual(rc, 0, text)
+        rc, text = quiet(plot_floe_drift.main, specs)
+        self.assertEqual(rc, 2)
+        self.assertIn("needs --incident-gauge", text)
 
 
 class PointLoadTest(TempDirTest):
