@@ -57,8 +57,6 @@ std::unique_ptr<Simulation> Simulation::build(const CaseConfig& c, const fs::pat
     if (s.mode_ != "fluid" && s.mode_ != "solid" && s.mode_ != "coupled")
         c.fail("case.mode", "unknown mode; allowed: fluid solid coupled");
     const bool hasFluid = s.mode_ != "solid", hasSolid = s.mode_ != "fluid";
-    if (!resumeFrom.empty() && s.mode_ != "fluid")
-        c.fail("case.mode", "--resume continues fluid runs only (case.mode = fluid)");
     // A key the run would ignore is a mistake in the case: reported like an unknown key.
     if (s.mode_ != "coupled") rejectKeysOfOtherMode(c, hasSolid);
     s.settings_ = readSettings(c);
@@ -84,10 +82,62 @@ std::unique_ptr<Simulation> Simulation::build(const CaseConfig& c, const fs::pat
                                                s.loads_.moorings.size());
     }
     if (hasFluid && hasSolid) s.readReferences(c);
-    if (!resumeFrom.empty())
-        s.resume_ = loadResumeSnapshot(resumeFrom, fluid, s.settings_.tEnd, s.settings_.outDir);
+    bool exact = false;
+    if (!resumeFrom.empty()) {
+        if (hasFluid)
+            s.resume_ = loadResumeSnapshot(resumeFrom, fluid, s.settings_.tEnd, s.settings_.outDir);
+        if (hasSolid)
+            s.resume_ = checkSolidSnapshot(resumeFrom, solid.particles, s.settings_.tEnd,
+                                           s.settings_.outDir);
+        exact = io::SnapshotReader(resumeFrom).hasRestart();
+    }
     s.assemble(fluid, solid);
+    if (exact) s.restore(resumeFrom);
     return sim;
+}
+
+void Simulation::restore(const fs::path& snapshot) {
+    const io::SnapshotReader snap(snapshot);
+    const DriverState d = getDriver(snap);
+    if (fluid_) {
+        FluidSolverState st = fluid_->state();
+        getFluid(snap, st);
+        fluid_->restore(st);
+    }
+    if (solid_) {
+        SolidSolverState st = solid_->state();
+        getSolid(snap, st);
+        solid_->restore(st);
+    }
+    if (coupling_) {
+        CoupledStepper::Carried carried = coupling_->carried();
+        CouplingSums sums;
+        sums.references = references_.recorded(); // the columns this case records
+        getCoupling(snap, carried, sums);
+        coupling_->restore(carried, d.time);
+        work_ = sums.work;
+        workExternal_ = sums.workExternal;
+        imbalance_ = sums.imbalance;
+        impulse_ = sums.impulse;
+        last_.loadOnSolid = sums.lastLoad;
+        last_.subSteps = sums.lastSubSteps;
+        tipDx_ = sums.tipDx;
+        tipDy_ = sums.tipDy;
+        references_.restoreRecorded(sums.references);
+    }
+    driver_ = d;
+}
+
+std::vector<io::RestartArray> Simulation::restartArrays(const DriverState& d) const {
+    std::vector<io::RestartArray> out;
+    putDriver(out, d);
+    if (fluid_) putFluid(out, fluid_->state());
+    if (solid_) putSolid(out, solid_->state());
+    if (coupling_)
+        putCoupling(out, coupling_->carried(),
+                    CouplingSums{work_, workExternal_, imbalance_, impulse_, last_.loadOnSolid,
+                                 last_.subSteps, tipDx_, tipDy_, references_.recorded()});
+    return out;
 }
 
 void Simulation::assemble(FluidSetup& fluid, SolidSetup& solid) {
@@ -157,7 +207,9 @@ void Simulation::readReferences(const CaseConfig& c) {
 }
 
 void Simulation::initialise() {
-    if (coupling_) {
+    if (driver_) {
+        // Restored: the rates and the coupling's averages came from the snapshot.
+    } else if (coupling_) {
         coupling_->initialise(0.0);
     } else if (fluid_) {
         fluid_->initialise(startTime());
@@ -232,12 +284,16 @@ void Simulation::sampleProbes(Real t, std::vector<Real>& out) {
               e.fluidPot, e.fluidInt, solid_->kineticEnergy(), solid_->elasticEnergy(),
               solid_->gravityPotentialEnergy(), work_, workExternal_})
             out.push_back(v);
-        references_.record(t, solidValues_);
-        if (tipDxColumn_ >= 0) {
+        // A resumed run samples again at the time of the snapshot it continues from: that
+        // point of the tip series is already there.
+        const bool againDx = !tipDx_.t.empty() && tipDx_.t.back() == t;
+        const bool againDy = !tipDy_.t.empty() && tipDy_.t.back() == t;
+        if (!references_.recordedUpTo(t)) references_.record(t, solidValues_);
+        if (tipDxColumn_ >= 0 && !againDx) {
             tipDx_.t.push_back(t);
             tipDx_.value.push_back(solidValues_[static_cast<std::size_t>(tipDxColumn_)]);
         }
-        if (tipDyColumn_ >= 0) {
+        if (tipDyColumn_ >= 0 && !againDy) {
             tipDy_.t.push_back(t);
             tipDy_.value.push_back(solidValues_[static_cast<std::size_t>(tipDyColumn_)]);
         }

@@ -62,6 +62,22 @@ class TipReferences {
 
     /// Record the referenced probes at time t (`solidValues` in the solid probes' order).
     void record(Real t, const std::vector<Real>& solidValues);
+    /// Whether samples up to time t are recorded already (a resumed run samples the time of
+    /// its snapshot again).
+    bool recordedUpTo(Real t) const {
+        for (const auto& [column, s] : recorded_)
+            if (!s.t.empty() && s.t.back() >= t) return true;
+        return false;
+    }
+    /// The samples so far, per probe column, for exact restart (apps/RestartState.hpp).
+    const std::map<std::size_t, Series>& recorded() const { return recorded_; }
+    /// Continue from the samples of a run of the same case (same columns).
+    void restoreRecorded(const std::map<std::size_t, Series>& r) {
+        for (auto& [column, s] : recorded_) {
+            const auto it = r.find(column);
+            if (it != r.end()) s = it->second;
+        }
+    }
     /// Er_d of every reference over [0, tMax], in labels() order.
     std::vector<ReferenceError> errors(Real tMax) const;
     /// run.json: "reference_primary", er_d_<axis>_<label> for every series, and "references"

@@ -1,6 +1,7 @@
 #include "apps/io/SnapshotReader.hpp"
 
 #include "apps/io/Hdf5Handle.hpp"
+#include "apps/io/SnapshotWriter.hpp"
 #include "core/Error.hpp"
 
 #include <hdf5.h>
@@ -12,23 +13,6 @@ namespace floe::io {
 namespace fs = std::filesystem;
 
 namespace {
-
-/// HDF5 prints its own error stack on every failed call; the reader reports failures itself,
-/// so the printing is off while it works and restored afterwards.
-class QuietHdf5 {
-  public:
-    QuietHdf5() {
-        H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    }
-    ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-    QuietHdf5(const QuietHdf5&) = delete;
-    QuietHdf5& operator=(const QuietHdf5&) = delete;
-
-  private:
-    H5E_auto2_t func_ = nullptr;
-    void* data_ = nullptr;
-};
 
 template <class T>
 T readAttribute(hid_t owner, const char* name, hid_t memType, const std::string& where) {
@@ -100,6 +84,30 @@ std::vector<double> SnapshotReader::dataset(const std::string& set, const std::s
         throw InputError(where + ": expected " + std::to_string(n) +
                          (columns > 1 ? "×" + std::to_string(columns) : std::string()) + " values");
     std::vector<double> values(n * columns);
+    if (n > 0 &&
+        H5Dread(data.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+        throw InputError(where + ": cannot read the data");
+    return values;
+}
+
+bool SnapshotReader::hasRestart() const {
+    return hasSet(std::string(kRestartPrefix) + "format");
+}
+
+std::vector<double> SnapshotReader::restartArray(const std::string& name) const {
+    const QuietHdf5 quiet;
+    const std::string path = kRestartPrefix + name;
+    const std::string where = file_.string() + ":/" + path;
+    if (!hasRestart() || H5Lexists(id_, path.c_str(), H5P_DEFAULT) <= 0)
+        throw InputError(file_.string() + ": the snapshot has no restart array '/" + path +
+                         "' (written by another version of floesph?)");
+    Hdf5Handle data(H5Dopen2(id_, path.c_str(), H5P_DEFAULT), H5Dclose, "dataset " + where, "open");
+    Hdf5Handle space(H5Dget_space(data.get()), H5Sclose, "the dataspace of " + where, "read");
+    hsize_t n = 0;
+    if (H5Sget_simple_extent_ndims(space.get()) != 1 ||
+        H5Sget_simple_extent_dims(space.get(), &n, nullptr) < 0)
+        throw InputError(where + ": expected a 1-D array");
+    std::vector<double> values(static_cast<std::size_t>(n));
     if (n > 0 &&
         H5Dread(data.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
         throw InputError(where + ": cannot read the data");
