@@ -29,7 +29,8 @@ within 10 % of 1, surge RAO within 15 % of coth(kd), drift between 0.8 and 3 Sto
 Pitch is reported as amplitude / (k a) (the wave slope), with no target. Also reported, not a
 target: the drift over the closed-tank surface drift u_s(0) - Q/d, what a surface water particle
 of a tank closed at both ends drifts at once the return current carries the waves' mass
-transport Q back (post/theory/linear_floe.py).
+transport Q back, and that drift's mean over the floe's Archimedes draft (post/theory/
+linear_floe.py).
 
 Writes OUTDIR/floe_kinematics.png (surge, heave, pitch time series with the fits, like Z19
 Fig. 13), OUTDIR/floe_kinematics_errors.md and OUTDIR/floe_kinematics_errors.csv. Exit status 2
@@ -126,6 +127,9 @@ def analyse(outdir, periods=5, incident="stokes", incident_run=None, names=None,
     # not a target: what a surface particle of a closed tank drifts at (the return current
     # carries the waves' mass transport back; post/theory/linear_floe.py)
     closed = lf.closed_tank_drift(a, omega, k, d) / c
+    # and its mean over the floe's Archimedes draft (rho_s / rho_w) t, which a floe spans
+    draft = floe_draft(run)
+    closed_draft = lf.depth_mean_drift(a, omega, k, d, draft) / c if draft else None
     moorings = {n: (float(np.mean(v[mask])), float(np.max(v[mask])))
                 for n, v in probes.items() if n.startswith("mooring_tension")}
     return {
@@ -135,11 +139,24 @@ def analyse(outdir, periods=5, incident="stokes", incident_run=None, names=None,
         "mask": mask, "heave_rao": heave_rao, "surge_rao": surge_rao, "pitch_rao": pitch_rao,
         "drift_over_c": drift, "drift_peaks_over_c": drift_peaks, "surge_rao_theory": surge_th,
         "stokes_over_c": stokes, "drift_ratio": ratio, "moorings": moorings,
-        "closed_tank_over_c": closed, "closed_tank_ratio": drift / closed,
+        "closed_tank_over_c": closed, "closed_tank_ratio": drift / closed, "draft": draft,
+        "closed_draft_over_c": closed_draft,
+        "closed_draft_ratio": drift / closed_draft if closed_draft else None,
         "pass_heave": abs(heave_rao - 1.0) <= HEAVE_TOL,
         "pass_surge": abs(surge_rao / surge_th - 1.0) <= SURGE_TOL,
         "pass_drift": DRIFT_RANGE[0] <= ratio <= DRIFT_RANGE[1],
     }
+
+
+def floe_draft(run):
+    """Archimedes draft (rho_s / rho_w) x thickness of the first solid.plate, or None when the
+    case does not say (no plate, or a floe denser than the water)."""
+    plates = fa.case_numbers(run, "solid.plate")
+    if not plates:
+        return None
+    ratio = fa.case_float(run, "solid.rho0", 1000.0) / fa.case_float(run, "fluid.rho0", 1000.0)
+    draft = ratio * (plates[0][3] - plates[0][1])
+    return draft if 0.0 < ratio < 1.0 else None
 
 
 def verdict(ok):
@@ -147,7 +164,7 @@ def verdict(ok):
 
 
 def table_rows(r):
-    return [
+    rows = [
         ("heave RAO", f"{r['heave_rao']:.4f}", "1", f"{100 * (r['heave_rao'] - 1):+.1f} %",
          f"within {100 * HEAVE_TOL:.0f} %", verdict(r["pass_heave"])),
         ("surge RAO", f"{r['surge_rao']:.4f}", f"{r['surge_rao_theory']:.4f} (coth kd)",
@@ -160,8 +177,14 @@ def table_rows(r):
         ("drift / c (trend)", f"{r['drift_over_c']:.5f}",
          f"{r['closed_tank_over_c']:.5f} (closed tank u_s(0) - Q/d)",
          f"{r['closed_tank_ratio']:.2f} x closed tank", "(not a target)", ""),
-        ("pitch / (k a)", f"{r['pitch_rao']:.4f}", "", "", "", ""),
     ]
+    if r.get("closed_draft_over_c"):
+        rows.append(("drift / c (trend)", f"{r['drift_over_c']:.5f}",
+                     f"{r['closed_draft_over_c']:.5f} (closed tank, mean over the "
+                     f"{1000 * r['draft']:.1f} mm draft)", f"{r['closed_draft_ratio']:.2f} x",
+                     "(not a target)", ""))
+    rows.append(("pitch / (k a)", f"{r['pitch_rao']:.4f}", "", "", "", ""))
+    return rows
 
 
 def write_outputs(r, outdir):

@@ -100,6 +100,22 @@ class ClosedTankTest(unittest.TestCase):
         with self.assertRaises(ValueError):
             lf.closed_tank_drift(0.01, 5.0, 2.5, math.inf)
 
+    def test_depth_mean_drift_is_the_mean_of_the_profile(self):
+        w = lf.LinearWave(0.5, period=1.10685, amplitude=0.02865)
+        for draft in (0.01, 0.0445, 0.5):
+            ys = np.linspace(-draft, 0.0, 20001)
+            for closed in (False, True):
+                if closed and draft == 0.5:
+                    continue  # zero: checked below
+                prof = w.closed_tank_drift(ys) if closed else w.stokes_drift(ys)
+                mean = np.trapz(prof, ys) / draft
+                got = lf.depth_mean_drift(w.amplitude, w.omega, w.k, w.depth, draft, closed)
+                self.assertLess(abs(got / mean - 1), 1e-6, (draft, closed))
+        # over the whole depth the closed tank carries nothing
+        self.assertLess(abs(lf.depth_mean_drift(w.amplitude, w.omega, w.k, 0.5, 0.5)), 1e-15)
+        with self.assertRaises(ValueError):
+            lf.depth_mean_drift(0.01, 5.0, 3.0, 0.5, 0.0)
+
     def test_deep_tank_return_current_is_one_over_2kd_of_the_drift(self):
         # deep water: u_s(0) -> a^2 omega k and Q -> a^2 omega / 2, so (Q/d) / u_s(0) -> 1/(2kd)
         w = lf.LinearWave(50.0, period=1.0, amplitude=0.01)

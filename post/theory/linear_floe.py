@@ -164,6 +164,20 @@ def closed_tank_drift(a, omega, k, depth, y=0.0):
     return stokes_drift(a, omega, k, depth, y) - mass_transport(a, omega, k, depth) / depth
 
 
+def depth_mean_drift(a, omega, k, depth, draft, closed_tank=True):
+    """Mean over -draft <= y <= 0 of the Stokes drift (closed_tank=False) or of the closed-tank
+    drift u_s(y) - Q/d: what a body spanning that depth meets on average. Closed form:
+    (1/D) integral u_s dy = a^2 omega (sinh 2kd - sinh 2k(d - D)) / (4 D sinh^2 kd)."""
+    if not 0.0 < draft <= depth:
+        raise ValueError("depth_mean_drift: need 0 < draft <= depth")
+    if math.isinf(depth):
+        mean = a * a * omega * (-math.expm1(-2.0 * k * draft)) / (2.0 * draft)
+    else:
+        mean = (a * a * omega * (math.sinh(2 * k * depth) - math.sinh(2 * k * (depth - draft)))
+                / (4.0 * draft * math.sinh(k * depth) ** 2))
+    return mean - (mass_transport(a, omega, k, depth) / depth if closed_tank else 0.0)
+
+
 def stokes_drift_over_c(ka, kd, y_over_d=0.0):
     """Surface (or depth y = y_over_d * d) Stokes drift normalised by the celerity, as a function
     of the steepness ka and the relative depth kd alone: (ka)^2 cosh(2kd(1 + y/d))/(2 sinh^2 kd).
