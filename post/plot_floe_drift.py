@@ -71,6 +71,9 @@ def write_outputs(results, out):
     ax.plot(ka, [r["drift_over_c"] for r in results], "ko", label="SPH (surge trend)")
     ax.plot(ka, [r["drift_peaks_over_c"] for r in results], "ks", mfc="none",
             label="SPH (successive surge peaks)")
+    if all(r.get("closed_draft_over_c") for r in results):
+        ax.plot(ka, [r["closed_draft_over_c"] for r in results], "x", color="0.4",
+                label="closed tank, mean over the floe's draft (each run)")
     kmax = 1.15 * max(ka.max(), 1e-3)
     grid = np.linspace(0.0, kmax, 200)
     for kd in sorted({round(r["kd"], 3) for r in results}):
