@@ -166,6 +166,13 @@ SpongeLayer readSponge(const CaseConfig& c, const FluidSetup& s) {
 }
 } // namespace
 
+double latticeSites(const Box& box, Real dx) {
+    double sites = 1.0;
+    for (int d = 0; d < kDim; ++d)
+        sites *= std::max(1.0, static_cast<double>((box.hi[d] - box.lo[d]) / dx));
+    return sites;
+}
+
 std::vector<Vec> fillBox(const Box& box, Real dx) {
     IVec n;
     for (int d = 0; d < kDim; ++d)
@@ -189,6 +196,18 @@ std::vector<Vec> fillBox(const Box& box, Real dx) {
     }
     return pts;
 }
+
+namespace {
+void checkSiteCount(const CaseConfig& c, const Box& b, Real dx, const std::string& what) {
+    const double sites = latticeSites(b, dx);
+    if (!(sites <= kMaxLatticeSites)) {
+        std::ostringstream m;
+        m << "a spacing of " << dx << " m gives about " << sites << " particle sites in " << what
+          << "; at most " << kMaxLatticeSites << " are allowed";
+        c.fail("case.dx", m.str());
+    }
+}
+} // namespace
 
 FluidSetup buildFluidCase(const CaseConfig& c) {
     FluidSetup s;
@@ -223,6 +242,7 @@ FluidSetup buildFluidCase(const CaseConfig& c) {
     if (haveTank) {
         s.tank = readBox(c, c.value("geometry.tank"), "geometry.tank");
         checkWholeCells(s.tank, p.dx, "geometry.tank", s.warnings);
+        checkSiteCount(c, s.tank, p.dx, "geometry.tank");
         bool left = false, right = false, bottom = false, top = false;
         std::istringstream sides(c.text("geometry.tank_walls", "left right bottom"));
         for (std::string w; sides >> w;) {
@@ -264,6 +284,7 @@ FluidSetup buildFluidCase(const CaseConfig& c) {
     for (const CaseValue& v : c.all("geometry.wall_block")) {
         const Box b = readBox(c, v, "geometry.wall_block");
         checkWholeCells(b, p.dx, v.where + ": geometry.wall_block", s.warnings);
+        checkSiteCount(c, b, p.dx, v.where + ": geometry.wall_block");
         wallBlocks.push_back(b);
         BoundaryParticles blk;
         blk.name = "wall_block_" + std::to_string(wallBlocks.size());
@@ -299,6 +320,7 @@ FluidSetup buildFluidCase(const CaseConfig& c) {
                                  "the block overlaps the wall block " + boxString(w));
         }
         checkWholeCells(b, p.dx, v.where + ": geometry.fluid_block", s.warnings);
+        checkSiteCount(c, b, p.dx, v.where + ": geometry.fluid_block");
         const Real top = b.lo[kUp] + std::round((b.hi[kUp] - b.lo[kUp]) / p.dx) * p.dx;
         Box built = b;
         for (int d = 0; d < kDim; ++d)

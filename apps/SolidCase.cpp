@@ -1,9 +1,13 @@
 #include "apps/SolidCase.hpp"
 
+#include "apps/CaseBuilder.hpp"
+
 #include "core/Error.hpp"
 #include "solid/PlateBuilder.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace floe::app {
 
@@ -181,6 +185,16 @@ SolidSetup buildSolidCase(const CaseConfig& c) {
         for (const floe::Box& other : boxes)
             if (overlaps(b, other)) CaseConfig::fail(v, "solid.plate", "overlaps an earlier plate");
         boxes.push_back(b);
+        double sites = 1.0;
+        for (int d = 0; d < kDim; ++d)
+            sites *= std::max(1.0, static_cast<double>((b.hi[d] - b.lo[d]) / s.dx));
+        if (!(sites <= kMaxLatticeSites)) {
+            std::ostringstream m;
+            m << (c.has("solid.dx") ? "solid.dx" : "case.dx") << " = " << s.dx << " m gives about "
+              << sites << " particle sites in this plate; at most " << kMaxLatticeSites
+              << " are allowed";
+            CaseConfig::fail(v, "solid.plate", m.str());
+        }
     }
     // Touching plates are one body (union by the first plate of each group).
     const Real reach = 2.0 * s.params.kappa * s.dx;

@@ -59,3 +59,14 @@ add_test(NAME post_python_tests
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(post_python_tests PROPERTIES LABELS unit TIMEOUT 120
                      ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+
+# Input that cannot crash (issue 16 item 4): mutated copies of every shipped case file run by
+# floesph under a time and memory limit; a few minutes, label fuzz, not in the default command
+# (`ctest --preset fuzz`; docs/RELIABILITY.md).
+if(TARGET floesph)
+  add_test(NAME fuzz_case_files
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_cases.py
+                   --binary $<TARGET_FILE:floesph> --cases ${PROJECT_SOURCE_DIR}/cases
+                   --budget 240 --per-run 6 --seed 1)
+  set_tests_properties(fuzz_case_files PROPERTIES LABELS fuzz TIMEOUT 600)
+endif()

@@ -8,7 +8,8 @@
 /// (freebeam: the plate's free part alone, unclamped, started in its first free–free mode, to
 /// separate the clamp's effect from the beam's)
 /// options: --alpha A --beta B --xsph E --kappa K --pwave --dtfactor C --out FILE.csv
-///          --nu NU (plate, freebeam) --epsilon E --hourglass G --z19 --adjoint --tl --gradient sfdi|kernel|corrected --modes
+///          --nu NU (plate, freebeam) --epsilon E --hourglass G --z19 --adjoint --tl --gradient
+///          sfdi|kernel|corrected --modes
 ///          --dump FILE.csv
 
 #include "solid/PlateBuilder.hpp"
@@ -43,7 +44,7 @@ struct Options {
     std::string reference;
     std::string dump;   ///< final particle state (x, y, X, Y, σ_xx, σ_yy, σ_xy) as CSV
     bool modes = false; ///< linear eigen-analysis instead of a time run
-    Real nu = 0.3975; ///< Poisson ratio of the plate and the free beam (Gray et al.: 0.3975)
+    Real nu = 0.3975;   ///< Poisson ratio of the plate and the free beam (Gray et al.: 0.3975)
     SolidParameters par;
 };
 

@@ -77,6 +77,16 @@ TEST(Cli, NonPositiveDxIsRejected) {
     expectInputError(run("run " + f.string() + " --case.dx=0"), out, {"case.dx", "positive"});
 }
 
+// Found by tests/fuzz/fuzz_cases.py: dx = 1e-9 asked for 1e17 lattice sites and ended in
+// "internal error: vector::reserve" (exit 4); it is bad input, named by its key.
+TEST(Cli, SpacingFarBelowTheGeometryIsBadInput) {
+    floe::test::TempDir tmp;
+    const fs::path out = tmp.path() / "out";
+    const auto f = writeCase(tmp.path(), tinyCase(out));
+    expectInputError(run("run " + f.string() + " --case.dx=1e-9"), out,
+                     {"case.dx", "particle sites", "at most"});
+}
+
 TEST(Cli, MissingOrUnreadableCaseFile) {
     floe::test::TempDir tmp;
     expectInputError(run("run " + (tmp.path() / "nope.ini").string()), tmp.path() / "out",

@@ -171,6 +171,14 @@ TEST(SolidCli, StepFactorSetsTheSolidTimeStep) {
     expectInputError(run("run " + f.string() + badOut + " --solid.cfl=1.5"), bad, {"solid.cfl"});
 }
 
+TEST(SolidCli, SpacingFarBelowThePlateIsBadInput) {
+    floe::test::TempDir tmp;
+    const fs::path out = tmp.path() / "out";
+    const auto f = writeCase(tmp.path(), tinyPlate(out));
+    expectInputError(run("run " + f.string() + " --solid.dx=1e-9"), out,
+                     {"case.ini:9", "solid.plate", "solid.dx", "particle sites"});
+}
+
 TEST(SolidCli, FluidKeyInSolidCaseIsRejected) {
     floe::test::TempDir tmp;
     const fs::path out = tmp.path() / "out";
