@@ -263,7 +263,7 @@ int runLoadedCase(const fs::path& caseFile, const CaseConfig& config, const RunO
             sim->afterStep(clock.time());
             if (clock.time() + 1e-12 >= nextProbe || output) sampleProbes();
             if (output) writeSnapshot();
-            progress.update(clock.time(), clock.steps(), dt);
+            progress.update(clock.time(), clock.steps(), dt, sim->lastSubSteps());
         }
         progress.finish();
         if (const int sig = InterruptGuard::caught(); sig != 0 && !clock.finished()) {

@@ -97,6 +97,9 @@ class Simulation {
     /// Throws NumericalError when a body has left the tank or torn apart.
     void afterStep(Real t);
 
+    /// Solid sub-steps of the last coupled step (1 outside coupled mode): the progress line's.
+    int lastSubSteps() const { return coupling_ ? last_.subSteps : 1; }
+
     std::vector<std::string> probeNames() const;
     /// The probes' values now (in probeNames() order); coupled runs also keep the tip series.
     void sampleProbes(Real t, std::vector<Real>& out);

@@ -288,6 +288,29 @@ TEST(CoupledCli, TinyGateRunsAndWritesTheEnergyAccount) {
     EXPECT_TRUE(fs::exists(out / "snap_000000.h5"));
 }
 
+// The progress line shows the solid sub-steps of the last step (it showed 1 in every run
+// from the one-loop rewrite until this test).
+TEST(CoupledCli, ProgressLineShowsTheSolidSubSteps) {
+    floe::test::TempDir tmp;
+    const fs::path out = tmp.path() / "out";
+    const auto f = writeCase(tmp.path(), tinyGate(out));
+    const Result r = run("run " + f.string() + " --no-plots");
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto at = r.output.rfind("sub-steps ");
+    ASSERT_NE(at, std::string::npos) << r.output;
+    const int shown = std::stoi(r.output.substr(at + 10));
+    std::ifstream probes(out / "probes.csv");
+    std::string line, last;
+    while (std::getline(probes, line))
+        if (!line.empty()) last = line;
+    std::istringstream cols(last);
+    std::string c;
+    for (int k = 0; k <= 6; ++k)
+        std::getline(cols, c, ','); // column 6: substeps
+    EXPECT_EQ(shown, std::stoi(c)) << r.output << "\n" << last;
+    EXPECT_GT(shown, 1) << r.output;
+}
+
 TEST(CoupledCli, CompareRejectsUnknownSchemesAndWritesItsTable) {
     floe::test::TempDir tmp;
     const fs::path out = tmp.path() / "out";
