@@ -166,10 +166,10 @@ SpongeLayer readSponge(const CaseConfig& c, const FluidSetup& s) {
 }
 } // namespace
 
-double latticeSites(const Box& box, Real dx) {
+double latticeSites(const Vec& lo, const Vec& hi, Real dx) {
     double sites = 1.0;
     for (int d = 0; d < kDim; ++d)
-        sites *= std::max(1.0, static_cast<double>((box.hi[d] - box.lo[d]) / dx));
+        sites *= std::max(1.0, static_cast<double>((hi[d] - lo[d]) / dx));
     return sites;
 }
 
@@ -199,7 +199,7 @@ std::vector<Vec> fillBox(const Box& box, Real dx) {
 
 namespace {
 void checkSiteCount(const CaseConfig& c, const Box& b, Real dx, const std::string& what) {
-    const double sites = latticeSites(b, dx);
+    const double sites = latticeSites(b.lo, b.hi, dx);
     if (!(sites <= kMaxLatticeSites)) {
         std::ostringstream m;
         m << "a spacing of " << dx << " m gives about " << sites << " particle sites in " << what

@@ -44,10 +44,10 @@ struct FluidSetup {
 /// Throws InputError.
 FluidSetup buildFluidCase(const CaseConfig& c);
 
-/// Lattice sites of `box` at spacing dx, counted in floating point (no overflow). The builders
-/// refuse more than kMaxLatticeSites in one box, so that a spacing typo (dx = 1e-9) is bad input
-/// named by its key rather than an allocation that fails (found by tests/fuzz/fuzz_cases.py).
-double latticeSites(const Box& box, Real dx);
+/// Lattice sites of the box [lo, hi] at spacing dx, counted in floating point (no overflow). The
+/// builders refuse more than kMaxLatticeSites in one box, so that a spacing typo (dx = 1e-9) is bad
+/// input named by its key rather than an allocation that fails (found by tests/fuzz/fuzz_cases.py).
+double latticeSites(const Vec& lo, const Vec& hi, Real dx);
 inline constexpr double kMaxLatticeSites = 1e8;
 
 /// Lattice points (cell centres) filling [lo, hi] at spacing dx; the count per axis is

@@ -185,9 +185,7 @@ SolidSetup buildSolidCase(const CaseConfig& c) {
         for (const floe::Box& other : boxes)
             if (overlaps(b, other)) CaseConfig::fail(v, "solid.plate", "overlaps an earlier plate");
         boxes.push_back(b);
-        double sites = 1.0;
-        for (int d = 0; d < kDim; ++d)
-            sites *= std::max(1.0, static_cast<double>((b.hi[d] - b.lo[d]) / s.dx));
+        const double sites = latticeSites(b.lo, b.hi, s.dx);
         if (!(sites <= kMaxLatticeSites)) {
             std::ostringstream m;
             m << (c.has("solid.dx") ? "solid.dx" : "case.dx") << " = " << s.dx << " m gives about "
