@@ -2,7 +2,7 @@
 """Maximum mid-plate flexure against wave height for plates of several lengths (Z19 Fig. 20):
 one scripted sweep of cases/floe_flexure runs, and its figure against linear theory.
 
-    /usr/bin/python3 post/floe_flexure_sweep.py OUTROOT [--base cases/floe_flexure/fine.ini]
+    /usr/bin/python3 post/floe_flexure_sweep.py OUTROOT [--base cases/floe_flexure/case.ini]
         [--lengths 0.5 1.0 1.5] [--heights 0.012732 0.031831 0.047746] [--threads 2]
         [--periods 5] [--floesph build/release/floesph] [--dry-run] [--analyse-only]
 
@@ -20,7 +20,7 @@ small H.
 
 --dry-run writes the case files and prints the commands without running them; --analyse-only
 skips the runs. Writes OUTROOT/floe_flexure_sweep.csv/.md and OUTROOT/floe_flexure_sweep.png.
-Each run at the fine.ini resolution takes hours (cases/floe_flexure/README.md).
+Each run at case.ini's resolution takes hours (cases/floe_flexure/README.md).
 """
 
 import argparse
@@ -139,7 +139,7 @@ def theory_per_amplitude(run):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("outroot")
-    ap.add_argument("--base", default="cases/floe_flexure/fine.ini")
+    ap.add_argument("--base", default="cases/floe_flexure/case.ini")
     ap.add_argument("--lengths", nargs="+", type=float, default=[0.5, 1.0, 1.5])
     ap.add_argument("--heights", nargs="+", type=float, default=[0.012732, 0.031831, 0.047746])
     ap.add_argument("--threads", type=int, default=2)

@@ -11,7 +11,7 @@ from tests import synthetic as syn
 from tests.test_floe_scripts import quiet
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-BASE = os.path.join(ROOT, "cases", "floe_flexure", "fine.ini")
+BASE = os.path.join(ROOT, "cases", "floe_flexure", "case.ini")
 
 
 def value(text, section, key):
