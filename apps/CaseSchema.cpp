@@ -50,6 +50,10 @@ const std::vector<KeySpec>& caseSchema() {
         {"solid.momentum_form", false,
          "stress divergence: total_lagrangian (default) | z19 (Z19 (17), updated Lagrangian) | "
          "sfdi_adjoint"},
+        {"solid.law", false,
+         "constitutive law: hooke_jaumann (default; Z19's Hooke's law with the Jaumann rate) | "
+         "saint_venant_kirchhoff (S = lambda tr(E) I + 2G E from F, SPHinXsys's gate law; needs "
+         "solid.momentum_form = total_lagrangian)"},
         {"solid.velocity_gradient", false,
          "velocity gradient: sfdi (default, Z19 (19)) | kernel (plain SPH, Gray et al. 2001) | "
          "kernel_corrected; kernel* need solid.momentum_form = z19"},

@@ -59,6 +59,18 @@ SolidParameters readParameters(const CaseConfig& c) {
         p.momentumForm = MomentumForm::SfdiAdjoint;
     else
         c.fail("solid.momentum_form", "unknown form; allowed: total_lagrangian z19 sfdi_adjoint");
+    const std::string law = c.text("solid.law", "hooke_jaumann");
+    if (law == "hooke_jaumann")
+        p.law = ConstitutiveLaw::HookeJaumann;
+    else if (law == "saint_venant_kirchhoff")
+        p.law = ConstitutiveLaw::SaintVenantKirchhoff;
+    else
+        c.fail("solid.law", "unknown law; allowed: hooke_jaumann (Z19, the default) | "
+                            "saint_venant_kirchhoff");
+    if (p.law == ConstitutiveLaw::SaintVenantKirchhoff &&
+        p.momentumForm != MomentumForm::TotalLagrangian)
+        c.fail("solid.law", "saint_venant_kirchhoff needs solid.momentum_form = total_lagrangian "
+                            "(the only form that carries the deformation gradient F)");
     const std::string gradient = c.text("solid.velocity_gradient", "sfdi");
     if (gradient == "sfdi")
         p.velocityGradient = VelocityGradient::Sfdi;

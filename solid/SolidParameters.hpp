@@ -43,6 +43,17 @@ enum class MomentumForm {
     TotalLagrangian,
 };
 
+/// Constitutive law of the solid.
+enum class ConstitutiveLaw {
+    /// Hypo-elastic Hooke's law with the Jaumann rate, Z19 (6)–(10) (HookeJaumann.hpp): the
+    /// stress is integrated from the strain rate.
+    HookeJaumann,
+    /// Hyper-elastic Saint Venant–Kirchhoff, S = λ tr(E) I + 2G E from F
+    /// (SaintVenantKirchhoff.hpp), SPHinXsys's law for the elastic gate. Needs
+    /// MomentumForm::TotalLagrangian (the only form that carries F). Not in Z19.
+    SaintVenantKirchhoff,
+};
+
 /// Velocity gradient L_i = ∇v_i from which the strain rate and spin are computed.
 enum class VelocityGradient {
     /// SFDI weighted least squares, Z19 (19) (SfdiGradient): exact for linear fields.
@@ -86,6 +97,8 @@ struct SolidParameters {
     /// (particle-scale instability); see docs/SOLID_VALIDATION_NOTES.md. Z19 stays available
     /// for comparison with the paper.
     MomentumForm momentumForm = MomentumForm::TotalLagrangian;
+    /// Constitutive law (Z19's Hooke–Jaumann by default).
+    ConstitutiveLaw law = ConstitutiveLaw::HookeJaumann;
     /// Hourglass control γ of Ganzenmüller (2015), MomentumForm::TotalLagrangian only: a pair
     /// stiffness on the part of x_j − x_i that F_i (X_j − X_i) does not explain, which the SFDI
     /// strain cannot see. 0 (off) by default; an experiment (docs/SOLID_VALIDATION_NOTES.md).
@@ -125,6 +138,11 @@ struct SolidParameters {
                              "need 'velocityGradient' = Sfdi (they are the adjoint of that "
                              "operator)");
         check(densityMax > 1.0, "densityMax", densityMax, "> 1 (fraction of rho0)");
+        if (law == ConstitutiveLaw::SaintVenantKirchhoff &&
+            momentumForm != MomentumForm::TotalLagrangian)
+            throw InputError("solid parameter 'law' = SaintVenantKirchhoff needs 'momentumForm' = "
+                             "TotalLagrangian (the only form that carries the deformation "
+                             "gradient F)");
     }
 };
 

@@ -37,7 +37,7 @@ SolidSolver::SolidSolver(SolidParticles particles, const ElasticMaterial& materi
                          const SolidParameters& parameters)
     : p_(std::move(particles)), material_(material), params_((parameters.validate(), parameters)),
       dx_(checkedSpacing(spacing)), kernel_(params_.kappa * dx_),
-      c_(chooseSoundSpeed(material_, params_.soundSpeed)), hooke_(material_),
+      c_(chooseSoundSpeed(material_, params_.soundSpeed)), hooke_(material_), kirchhoff_(material_),
       artStress_(params_.artificialStressEpsilon, params_.artificialStressExponent,
                  kernel_.W(dx_)) {
     p_.checkConsistent();
@@ -178,6 +178,16 @@ void SolidSolver::timeStep(int team, double seconds) {
 }
 
 void SolidSolver::prepareParticle(std::size_t i) {
+    const bool totalLagrangian = params_.momentumForm == MomentumForm::TotalLagrangian;
+    Mat F;
+    if (totalLagrangian) F = deformationGradient(i, p_.position);
+    if (params_.law == ConstitutiveLaw::SaintVenantKirchhoff) {
+        // Hyper-elastic: σ is a function of the current F, set here before anything reads it
+        // (advanceParticle then leaves it alone).
+        const KirchhoffStress s = kirchhoff_.cauchy(F);
+        p_.stress[i] = s.cauchy;
+        p_.stressZZ[i] = s.zz;
+    }
     const Real rho = p_.density[i];
     if (params_.momentumForm == MomentumForm::Z19) stressOverRho2_[i] = p_.stress[i] / (rho * rho);
     if (params_.artificialStressEpsilon > 0.0)
@@ -185,10 +195,10 @@ void SolidSolver::prepareParticle(std::size_t i) {
     if (params_.momentumForm == MomentumForm::SfdiAdjoint)
         sfdi_.invert(SfdiGradient::momentMatrix(i, p_.position, list_.of(i), kernel_),
                      momentInverse_[i]);
-    if (params_.momentumForm == MomentumForm::TotalLagrangian) {
+    if (totalLagrangian) {
         // First Piola–Kirchhoff stress P = J σ F⁻ᵀ (in-plane; plane strain F_zz = 1; plane
-        // stress takes F_zz = 1 too, the small-strain reading of HookeJaumann.hpp).
-        const Mat F = deformationGradient(i, p_.position);
+        // stress takes F_zz = 1 too, the small-strain reading of HookeJaumann.hpp). With
+        // Saint Venant–Kirchhoff this is F S to round-off.
         deformation_[i] = F;
         stressPK1_[i] = F.determinant() * p_.stress[i] * F.inverse().transpose();
     }
@@ -424,7 +434,8 @@ void SolidSolver::advanceParticle(std::size_t i, Real dt) {
     const Mat& L = gradient_[i];
     p_.strainRate[i] = HookeJaumann::strainRate(L);
     p_.spin[i] = HookeJaumann::spin(L);
-    hooke_.advance(p_.stress[i], p_.stressZZ[i], L, dt);
+    if (params_.law == ConstitutiveLaw::HookeJaumann)
+        hooke_.advance(p_.stress[i], p_.stressZZ[i], L, dt);
     // Implicit midpoint of Dρ/Dt = ρ c: time-symmetric, second order.
     const Real q = halfDt * continuity_[i];
     p_.density[i] *= (1.0 + q) / (1.0 - q);

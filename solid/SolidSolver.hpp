@@ -14,6 +14,7 @@
 #include "solid/ArtificialStress.hpp"
 #include "solid/ElasticMaterial.hpp"
 #include "solid/HookeJaumann.hpp"
+#include "solid/SaintVenantKirchhoff.hpp"
 #include "solid/SfdiGradient.hpp"
 #include "solid/SolidParameters.hpp"
 #include "solid/SolidParticles.hpp"
@@ -167,6 +168,7 @@ class SolidSolver {
     WendlandC2 kernel_;
     Real c_;
     HookeJaumann hooke_;
+    SaintVenantKirchhoff kirchhoff_;
     ArtificialStress artStress_;
     SfdiGradient sfdi_;
 

@@ -104,6 +104,11 @@ TEST(SolidCli, UnknownMomentumFormAndBadExponentNameTheKey) {
                      {"command line", "solid.velocity_gradient", "sfdi kernel kernel_corrected"});
     expectInputError(run("run " + f.string() + " --solid.velocity_gradient=kernel"), out,
                      {"solid.velocity_gradient", "momentum_form = z19"});
+    expectInputError(run("run " + f.string() + " --solid.law=svk"), out,
+                     {"command line", "solid.law", "hooke_jaumann", "saint_venant_kirchhoff"});
+    expectInputError(
+        run("run " + f.string() + " --solid.law=saint_venant_kirchhoff --solid.momentum_form=z19"),
+        out, {"solid.law", "total_lagrangian"});
 }
 
 TEST(SolidCli, TinyPlateRunsAndWritesTipProbes) {
