@@ -1,4 +1,5 @@
 #include "solid/HookeJaumann.hpp"
+#include "Rotation.hpp"
 #include "core/CellGrid.hpp"
 #include "core/NeighbourList.hpp"
 #include "solid/ElasticMaterial.hpp"
@@ -12,6 +13,7 @@
 #include <cmath>
 
 using namespace floe;
+using floe::test::rotation;
 
 namespace {
 const ElasticMaterial kRubber(1.4e6, 0.4, 1000.0);
@@ -20,16 +22,6 @@ Vec principal(const Mat& s) {
     Eigen::SelfAdjointEigenSolver<Mat> e;
     e.computeDirect(s); // closed form, as the library uses
     return e.eigenvalues();
-}
-
-// Rotation about the out-of-plane axis (2-D) or z (3-D).
-Mat rotation(Real angle) {
-    Mat R = Mat::Identity();
-    R(0, 0) = std::cos(angle);
-    R(0, 1) = -std::sin(angle);
-    R(1, 0) = std::sin(angle);
-    R(1, 1) = std::cos(angle);
-    return R;
 }
 
 Mat spinMatrix(Real omega) {

@@ -3,6 +3,7 @@
 /// the solver (a free bar turned through 90° stays unstressed; a pulled bar carries the load).
 
 #include "solid/SaintVenantKirchhoff.hpp"
+#include "Rotation.hpp"
 #include "solid/ElasticMaterial.hpp"
 #include "solid/HookeJaumann.hpp"
 #include "solid/PlateBuilder.hpp"
@@ -14,18 +15,10 @@
 #include <numbers>
 
 using namespace floe;
+using floe::test::rotation;
 
 namespace {
 constexpr Real kE = 1.0e6, kNu = 0.4, kRho = 1000.0;
-
-Mat rotation(Real angle) {
-    Mat R = Mat::Identity();
-    R(0, 0) = std::cos(angle);
-    R(0, 1) = -std::sin(angle);
-    R(1, 0) = std::sin(angle);
-    R(1, 1) = std::cos(angle);
-    return R;
-}
 } // namespace
 
 TEST(SaintVenantKirchhoff, UniaxialStretchGivesTheGreenStrainStress) {
