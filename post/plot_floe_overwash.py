@@ -8,8 +8,8 @@ water on top of it over time.
 Water on the plate: fluid particles above the plate's top surface and within its length, the
 top surface being the highest solid particle in each column of solid particles (columns one
 solid spacing wide, in the current configuration). Their count times the fluid particle's area
-(dx², from run.json) is the volume per metre of span [m²]; the largest height of such a particle
-above the surface is the depth of the green water [m]. Writes OUTDIR/NAME.png (snapshots at the
+(dx², from run.json) is the volume per metre of span [m²]; the height of the highest such
+particle's top above the plate's surface is the depth of the green water [m]. Writes OUTDIR/NAME.png (snapshots at the
 given times, or six spread over the run) and OUTDIR/NAME.csv (t, volume, depth, the plate's
 mean top level). Tests: post/tests/test_plot_floe_overwash.py.
 """
@@ -44,16 +44,23 @@ def top_surface(solid_xy, spacing):
 
 
 def water_on_plate(fluid_xy, solid_xy, solid_spacing, fluid_area):
-    """(volume per metre [m²], depth [m], mean top level [m]) of the fluid above the plate."""
+    """(volume per metre [m²], depth [m], mean top level [m]) of the fluid above the plate.
+
+    A fluid particle is on the plate when its centre is above the centre of the plate's top
+    particle at its x (water resting on the plate sits about a spacing above it; the water
+    beside or under the plate is below). The depth is that of the highest such particle's top
+    above the plate's surface (the top particles' centres plus half a solid spacing): one
+    layer of water particles of spacing dx resting on the plate is dx deep."""
     cx, top = top_surface(solid_xy, solid_spacing)
     fx, fy = fluid_xy[:, 0], fluid_xy[:, 1]
     inside = (fx >= cx[0]) & (fx <= cx[-1])
-    surface = np.interp(fx[inside], cx, top)
-    above = fy[inside] - surface
-    # a fluid particle sits at least about half a spacing above the solid's top particle
-    on = above > 0.0
+    centre = np.interp(fx[inside], cx, top)
+    on = fy[inside] > centre
     volume = float(np.count_nonzero(on)) * fluid_area
-    depth = float(above[on].max()) if np.any(on) else 0.0
+    depth = 0.0
+    if np.any(on):
+        surface = centre[on] + 0.5 * solid_spacing
+        depth = float((fy[inside][on] - surface).max()) + 0.5 * np.sqrt(fluid_area)
     return volume, depth, float(top.mean())
 
 

@@ -41,8 +41,8 @@ class WaterOnPlate(unittest.TestCase):
         fluid = np.vstack([water(0.0, 3.0, 0.0, 0.245), water(1.2, 1.6, 0.255, 0.265)])
         volume, depth, _ = ow.water_on_plate(fluid, solid, 0.0025, 0.005**2)
         self.assertAlmostEqual(volume, 0.4 * 0.01, places=9)
-        top_particle = 0.245 + 3.5 * 0.0025
-        self.assertAlmostEqual(depth, 0.2625 - top_particle, places=9)
+        # the layer's top is at 0.265, the plate's surface at 0.255: 10 mm deep
+        self.assertAlmostEqual(depth, 0.01, places=9)
 
     def test_a_tilted_plate_follows_its_own_top(self):
         # tilted by 2 degrees: its top rises 35 mm over the length, above the flat water level
