@@ -110,24 +110,20 @@ def plot(outdir, rows, times, window, name):
     fig = plt.figure(figsize=(11, 1.7 * n + 2.6))
     grid = fig.add_gridspec(n + 1, 1, height_ratios=[1] * n + [1.3])
     x0, x1, y0, y1 = window
-    # one colour scale for every panel: the 99th percentile of the speeds drawn
-    vmax = 0.05
+    # each drawn snapshot read once: the water in the window, its speeds, the plate
+    panels = []
     for t, path in chosen:
         fluid = fp.read_set(path, "fluid", ["position", "velocity"])
         fxy = fluid["position"]
         sel = (fxy[:, 0] > x0) & (fxy[:, 0] < x1) & (fxy[:, 1] > y0) & (fxy[:, 1] < y1)
-        if np.any(sel):
-            vmax = max(vmax, float(np.percentile(np.linalg.norm(fluid["velocity"][sel], axis=1), 99)))
-    for k, (t, path) in enumerate(chosen):
-        ax = fig.add_subplot(grid[k])
-        fluid = fp.read_set(path, "fluid", ["position", "velocity"])
-        solid = fp.read_set(path, "solid", ["position"])
-        fxy = fluid["position"]
-        sel = (fxy[:, 0] > x0) & (fxy[:, 0] < x1) & (fxy[:, 1] > y0) & (fxy[:, 1] < y1)
         speed = np.linalg.norm(fluid["velocity"][sel], axis=1)
-        sc = ax.scatter(fxy[sel, 0], fxy[sel, 1], c=speed, s=1.5, cmap="viridis", vmin=0,
+        panels.append((t, fxy[sel], speed, fp.read_set(path, "solid", ["position"])["position"]))
+    # one colour scale for every panel: the 99th percentile of the speeds drawn
+    vmax = max([0.05] + [float(np.percentile(sp, 99)) for _, _, sp, _ in panels if sp.size])
+    for k, (t, water, speed, sxy) in enumerate(panels):
+        ax = fig.add_subplot(grid[k])
+        sc = ax.scatter(water[:, 0], water[:, 1], c=speed, s=1.5, cmap="viridis", vmin=0,
                         vmax=vmax, linewidths=0)
-        sxy = solid["position"]
         ax.scatter(sxy[:, 0], sxy[:, 1], s=1.5, c="tab:red", linewidths=0)
         ax.set_xlim(x0, x1)
         ax.set_ylim(y0, y1)

@@ -33,32 +33,30 @@ class SaintVenantKirchhoff {
         : G_(m.shearModulus()), lambda_(m.constitutiveBulkModulus() - 2.0 * m.shearModulus() / 3.0),
           plane_(m.plane()) {}
 
-    Real shearModulus() const { return G_; }
     Real lambda() const { return lambda_; }
 
     /// S for the deformation gradient F (in-plane components).
-    Mat secondPiola(const Mat& F) const {
-        const Mat I = Mat::Identity();
-        const Mat E = 0.5 * (F.transpose() * F - I);
-        return lambda_ * E.trace() * I + 2.0 * G_ * E;
-    }
+    Mat secondPiola(const Mat& F) const { return secondPiolaOf(green(F)); }
 
     /// σ = J⁻¹ F S Fᵀ and, in 2-D plane strain, σ_zz = λ tr E / J.
     KirchhoffStress cauchy(const Mat& F) const {
-        const Mat S = secondPiola(F);
+        const Mat E = green(F);
         const Real J = F.determinant();
         KirchhoffStress s;
-        s.cauchy = (F * S * F.transpose()) / J;
+        s.cauchy = (F * secondPiolaOf(E) * F.transpose()) / J;
         if constexpr (kDim == 2) {
-            if (plane_ == PlaneState::Strain) {
-                const Mat E = 0.5 * (F.transpose() * F - Mat::Identity());
-                s.zz = lambda_ * E.trace() / J;
-            }
+            if (plane_ == PlaneState::Strain) s.zz = lambda_ * E.trace() / J;
         }
         return s;
     }
 
   private:
+    // Green–Lagrange strain E = ½(FᵀF − I).
+    static Mat green(const Mat& F) { return 0.5 * (F.transpose() * F - Mat::Identity()); }
+    Mat secondPiolaOf(const Mat& E) const {
+        return lambda_ * E.trace() * Mat::Identity() + 2.0 * G_ * E;
+    }
+
     Real G_;
     Real lambda_;
     PlaneState plane_;
