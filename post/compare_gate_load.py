@@ -120,7 +120,8 @@ def main(argv=None):
     series = [("FloeSPH " + os.path.basename(os.path.normpath(args.floesph_outdir)),
                read_floesph_load(args.floesph_outdir))]
     for path in args.sphinxsys_dat:
-        series.append(("SPHinXsys " + os.path.splitext(os.path.basename(path))[0],
+        name = os.path.splitext(os.path.basename(path))[0]
+        series.append(("SPHinXsys " + name.removeprefix("sphinxsys_"),
                        read_sphinxsys_force(path)))
 
     print_table([(name, summary(t, fx, args.window)) for name, (t, fx, _) in series])
