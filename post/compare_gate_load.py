@@ -87,7 +87,7 @@ def summary(t, fx, window):
     k = int(np.argmax(ax))
     out = {"peak_fx": float(ax[k]), "peak_time": float(grid[k]), "t_end": t_end}
     for a, b in IMPULSE_WINDOWS:
-        out[f"impulse_{a:g}_{b:g}"] = impulse(t, fx, a, min(b, t_end)) if t_end >= b else None
+        out[f"impulse_{a:g}_{b:g}"] = impulse(t, fx, a, b) if t_end >= b else None
     m = (t >= LATE[0]) & (t <= LATE[1])
     out["late_mean_fx"] = float(np.mean(fx[m])) if t_end >= LATE[1] and m.any() else None
     return out
