@@ -41,6 +41,16 @@ class Variant(unittest.TestCase):
         # nothing else changed
         self.assertEqual(value(text, "case", "dx"), value(base, "case", "dx"))
 
+    def test_a_longer_plate_runs_longer_by_the_group_travel_time(self):
+        with open(BASE) as f:
+            base = f.read()
+        t_base = float(value(base, "case", "t_end")[0])
+        # lambda = 1 m at d = 0.25 m: k d = pi/2, c_g = c/2 (1 + pi/sinh(pi)) = 0.7611 m/s
+        self.assertAlmostEqual(sweep.group_velocity(base), 0.76108, places=4)
+        for L, t_expected in ((0.5, t_base), (1.0, t_base), (1.5, 8.7)):
+            text = sweep.variant(base, L, 0.01, "o")
+            self.assertAlmostEqual(float(value(text, "case", "t_end")[0]), t_expected, msg=L)
+
     def test_base_without_a_flexure_probe_is_refused(self):
         with open(BASE) as f:
             base = f.read().replace("flexure_mid flexure", "other flexure")
@@ -58,6 +68,31 @@ class Reading(unittest.TestCase):
             fmax, famp, _ = sweep.mid_flexure(folder, 5)
             self.assertAlmostEqual(famp, 7e-4, delta=1e-6)
             self.assertAlmostEqual(fmax, 7e-4, delta=1e-5)
+
+    def test_stokes_incident_is_the_first_harmonic_of_run_json(self):
+        with tempfile.TemporaryDirectory() as folder:
+            wave = syn.wave_report(period=0.8, height=0.02)
+            syn.write_run(folder, {}, wave)
+            a, _ = sweep.incident_of(folder, sweep.fp.read_run(folder), 5, "stokes")
+            self.assertAlmostEqual(a, 0.01)
+            with self.assertRaises(sweep.fa.PostError):
+                sweep.incident_of(folder, sweep.fp.read_run(folder), 5, "gauge")
+
+    def test_completed_runs_are_skipped_and_others_run_again(self):
+        with tempfile.TemporaryDirectory() as folder:
+            log = os.path.join(folder, "calls.log")
+            fake = os.path.join(folder, "fake_floesph")
+            with open(fake, "w") as f:
+                f.write(f"#!/bin/sh\necho \"$2\" >> {log}\n")
+            os.chmod(fake, 0o755)
+            for name, status in (("L0.5_H0.01", "completed"), ("L1.5_H0.01", "interrupted")):
+                syn.write_run(os.path.join(folder, name, "out"), {}, None, status=status)
+            rc, _ = quiet(sweep.main, [folder, "--base", BASE, "--lengths", "0.5", "1.5",
+                                       "--heights", "0.01", "--floesph", fake])
+            with open(log) as f:
+                calls = f.read().split()
+            self.assertEqual(calls, [os.path.join(folder, "L1.5_H0.01", "case.ini")])
+            self.assertEqual(rc, 1)  # the fake runs wrote nothing to analyse
 
     def test_dry_run_writes_case_files_only(self):
         with tempfile.TemporaryDirectory() as folder:
