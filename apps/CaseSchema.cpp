@@ -41,6 +41,10 @@ const std::vector<KeySpec>& caseSchema() {
         {"solid.alpha", false, "solid artificial viscosity alpha >= 0 (default 1)"},
         {"solid.cfl", false,
          "solid time-step factor C_s of Z19 (20), dt_s = C_s h_s / c_s, in (0, 1] (default 0.3)"},
+        {"solid.neighbour_skin", false,
+         "skin of the solid's neighbour lists, a fraction of the kernel support in [0, 1] "
+         "(default 0: rebuilt every step; > 0: Verlet lists in index order, rebuilt when a "
+         "particle has moved half the skin; results do not depend on its value)"},
         {"solid.gravity", false,
          "body acceleration of the solid [m/s^2], one number per axis (default 0 0)"},
         {"solid.artificial_stress", false,

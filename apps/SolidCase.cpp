@@ -46,6 +46,8 @@ SolidParameters readParameters(const CaseConfig& c) {
     // Z19 (20)'s 0.3 by default; docs/PERFORMANCE.md ("Solid step factor") has the measured
     // stability limits of the plate, above which a case may choose its own
     p.dtFactor = c.real("solid.cfl", p.dtFactor, 1e-6, 1.0, "a factor in (0, 1]");
+    p.neighbourSkin = c.real("solid.neighbour_skin", p.neighbourSkin, 0.0, 1.0,
+                             "a fraction of the kernel support in [0, 1]");
     p.artificialStressEpsilon = c.real("solid.artificial_stress", p.artificialStressEpsilon, 0.0,
                                        1.0, "an artificial-stress epsilon in [0, 1]");
     p.artificialStressExponent =

@@ -10,7 +10,9 @@
 /// gate of the water 1.25 mm run), on 1 and 2 threads set inside the benchmark, with the team
 /// forced (ThreadPolicy::Team); solidGateStepAdaptive runs the default policy on 2 threads
 /// (team_steps: the fraction of steps it ran on the team). Reports solid particle-steps per
-/// second of wall time (items_per_second) and the process CPU time per step. Run:
+/// second of wall time (items_per_second) and the process CPU time per step;
+/// solidGateStepSkin the same with Verlet lists of skin 0, 2, 5 and 10 % of the kernel support
+/// (list_builds_per_step: how often they were rebuilt). Run:
 ///   build/release/bench/bench_solid_step --benchmark_filter=solidGateStep
 ///     --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 
@@ -85,12 +87,14 @@ void gateStep(benchmark::State& state, SolidSolver::ThreadPolicy policy) {
     SolidParameters parameters;
     parameters.alpha = 0.1;
     parameters.gravity[kUp] = -g;
+    parameters.neighbourSkin = 0.01 * static_cast<Real>(state.range(2));
     SolidSolver solver(std::move(particles), material, dx, parameters);
     solver.setThreadPolicy(policy);
     const Real dt = solver.stableTimeStep();
     for (int k = 0; k < 20; ++k)
         solver.step(dt, load);
     long steps = 0, teamSteps = 0;
+    const long long buildsBefore = solver.listBuilds();
     for (auto _ : state) {
         solver.step(dt, load);
         ++steps;
@@ -101,6 +105,8 @@ void gateStep(benchmark::State& state, SolidSolver::ThreadPolicy policy) {
     state.counters["particles"] = np;
     state.counters["threads"] = static_cast<double>(state.range(1));
     state.counters["team_steps"] = static_cast<double>(teamSteps) / static_cast<double>(steps);
+    state.counters["list_builds_per_step"] =
+        static_cast<double>(solver.listBuilds() - buildsBefore) / static_cast<double>(steps);
     omp_set_num_threads(threadsBefore); // the other benchmarks take theirs from OMP_NUM_THREADS
 }
 
@@ -116,19 +122,30 @@ void solidGateStepAdaptive(benchmark::State& state) {
 } // namespace
 
 BENCHMARK(solidGateStepAdaptive)
-    ->ArgsProduct({{8, 11}, {2}})
-    ->ArgNames({"layers", "threads"})
+    ->ArgsProduct({{8, 11}, {2}, {0}})
+    ->ArgNames({"layers", "threads", "skin_percent"})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
 BENCHMARK(solidGateStep)
-    ->ArgsProduct({{3, 8, 11}, {1, 2}})
-    ->ArgNames({"layers", "threads"})
+    ->ArgsProduct({{3, 8, 11}, {1, 2}, {0}})
+    ->ArgNames({"layers", "threads", "skin_percent"})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0)
     ->MeasureProcessCPUTime() // the CPU column: both threads' CPU time, which load inflates less
+    ->UseRealTime();
+
+// Verlet lists (SolidParameters::neighbourSkin, percent of the kernel support) against the
+// rebuild at every step (skin 0).
+BENCHMARK(solidGateStep)
+    ->Name("solidGateStepSkin")
+    ->ArgsProduct({{8}, {1, 2}, {0, 2, 5, 10}})
+    ->ArgNames({"layers", "threads", "skin_percent"})
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 
 // 8, 16 and 32 particles through the thickness: 832, 3328 and 13 312 particles.

@@ -106,6 +106,15 @@ struct SolidParameters {
     /// Velocity gradient for the strain rate and spin (Z19: SFDI). MomentumForm::SfdiAdjoint
     /// and TotalLagrangian are adjoints of the SFDI gradient only, so they require Sfdi.
     VelocityGradient velocityGradient = VelocityGradient::Sfdi;
+    /// Skin of the current-configuration neighbour lists (viscosity, continuity, the updated-
+    /// Lagrangian gradients), a fraction of the kernel support 2h. 0, the default: the lists are
+    /// rebuilt at every step at radius 2h, in the cell order of that step's grid (and the
+    /// drift reads the list of the step's start). > 0: Verlet lists at radius 2h (1 + skin),
+    /// each in index order, rebuilt only when a particle has moved half the skin from where
+    /// they were built (checked at the mid-step and end-of-step positions); pairs beyond 2h
+    /// add exact zeros, so the results do not depend on the skin or on when the lists were
+    /// rebuilt, only on the index order (round-off against skin 0).
+    Real neighbourSkin = 0.0;
     /// Body acceleration [m/s²].
     Vec gravity = Vec::Zero();
     /// Watchdog: density must stay within [densityMin, densityMax] × ρ0.
@@ -129,6 +138,8 @@ struct SolidParameters {
               "artificialStressExponent", artificialStressExponent, "an integer in [1, 16]");
         check(hourglassStiffness >= 0.0, "hourglassStiffness", hourglassStiffness, ">= 0");
         check(dtFactor > 0.0 && dtFactor <= 1.0, "dtFactor", dtFactor, "0 < dtFactor <= 1");
+        check(neighbourSkin >= 0.0 && neighbourSkin <= 1.0, "neighbourSkin", neighbourSkin,
+              "0 <= neighbourSkin <= 1 (fraction of the kernel support)");
         for (int d = 0; d < kDim; ++d)
             check(std::isfinite(gravity[d]), "gravity", gravity[d], "finite components");
         check(densityMin > 0.0 && densityMin < 1.0, "densityMin", densityMin,

@@ -58,6 +58,7 @@ SolidSolver::SolidSolver(SolidParticles particles, const ElasticMaterial& materi
     xsphVelocity_.assign(n, Vec::Zero());
     continuity_.assign(n, 0.0);
     gradient_.assign(n, Mat::Zero());
+    if (params_.neighbourSkin > 0.0) listPosition_.assign(n, Vec::Zero());
     if (params_.momentumForm == MomentumForm::SfdiAdjoint) momentInverse_.assign(n, Mat::Zero());
     if (params_.momentumForm == MomentumForm::TotalLagrangian) {
         refPosition_ = p_.position;
@@ -312,15 +313,34 @@ void SolidSolver::restore(const SolidSolverState& s) {
     // The same grid and lists the last step built at these positions (one thread builds the
     // same lists as a team).
     list_.prepare(1, n);
-    grid_.build(p_.position, kernel_.support());
-    list_.buildSelf(p_.position, grid_, kernel_.support());
+    grid_.build(p_.position, listRadius());
+    buildList(p_.position);
 }
 
-void SolidSolver::computeAcceleration() {
-    // Updated Lagrangian: neighbours are those of the current configuration, rebuilt every step.
-    // Each thread builds the lists of its own particles, which are all it reads until the
-    // barrier after the next loop.
-    list_.buildSelf(p_.position, grid_, kernel_.support());
+void SolidSolver::buildList(std::span<const Vec> x) {
+    const bool verlet = params_.neighbourSkin > 0.0;
+#pragma omp master
+    ++listBuilds_;
+    list_.buildSelf(x, grid_, listRadius(), verlet);
+    if (!verlet) return;
+    // Each thread notes its own particles' positions (the loops that read them give it the
+    // same particles).
+    const std::size_t n = p_.size();
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = 0; i < n; ++i)
+        listPosition_[i] = x[i];
+}
+
+void SolidSolver::foldLargest(Real& shared, Real mine) {
+#pragma omp critical(floe_solid_moved)
+    shared = std::max(shared, mine);
+}
+
+void SolidSolver::computeAcceleration(bool rebuild) {
+    // Updated Lagrangian: neighbours are those of the current configuration, rebuilt every step
+    // (or, with a skin, when a particle has moved half of it). Each thread builds the lists of
+    // its own particles, which are all it reads until the barrier after the next loop.
+    if (rebuild) buildList(p_.position);
     const std::size_t n = p_.size();
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -460,14 +480,22 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
         for (std::size_t i = 0; i < n; ++i)
             if (p_.clamped[i]) p_.velocity[i].setZero();
         laggedVelocity_.assign(p_.velocity.begin(), p_.velocity.end());
-        grid_.build(p_.position, kernel_.support());
-        computeAcceleration(); // on one thread, once
+        grid_.build(p_.position, listRadius());
+        computeAcceleration(true); // on one thread, once
         ratesValid_ = true;
     }
     const Real halfDt = 0.5 * dt;
     badParticle_ = n;
     gridError_ = nullptr;
     plainState_ = true;
+    // Verlet lists: rebuilt when a particle has moved half the skin from where they were
+    // built; two particles then cannot have closed in from beyond the list radius to within
+    // the support 2h.
+    const bool verlet = params_.neighbourSkin > 0.0;
+    const Real halfSkin = 0.5 * params_.neighbourSkin * kernel_.support();
+    const Real moveLimit2 = halfSkin * halfSkin;
+    movedMid2_ = 0.0;
+    movedEnd2_ = 0.0;
     // One parallel region per step. Its loops are all schedule(static) over the n particles,
     // so a thread gets the same particles in each; where a loop reads only what its own
     // particles' earlier loops wrote, it follows without a barrier (nowait).
@@ -475,6 +503,7 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
     {
         // 1. Kick; the mid-step positions and the volumes the drift reads.
         bool plain = true;
+        Real moved2 = 0.0;
 #pragma omp for schedule(static) nowait
         for (std::size_t i = 0; i < n; ++i) {
             kickParticle(i, halfDt, externalForce);
@@ -482,12 +511,27 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
             volume_[i] = p_.mass[i] / p_.density[i];
             laggedVelocity_[i] = p_.velocity[i];
             plain = plain && plainVelocityAndVolume(p_.velocity[i], volume_[i]);
+            if (verlet) moved2 = std::max(moved2, (midPosition_[i] - listPosition_[i]).squaredNorm());
         }
         if (!plain) {
 #pragma omp atomic write
             plainState_ = false;
         }
+        if (verlet) foldLargest(movedMid2_, moved2);
 #pragma omp barrier
+        // A Verlet list must hold every pair within 2h at the mid-step positions the drift
+        // reads (NaN compares false: a bad state is left to the watchdog below).
+        if (verlet && movedMid2_ > moveLimit2) {
+#pragma omp single
+            {
+                try {
+                    grid_.build(midPosition_, listRadius());
+                } catch (...) {
+                    gridError_ = std::current_exception();
+                }
+            }
+            if (!gridError_) buildList(midPosition_);
+        }
         // 2. Drift: rates at the mid-step state, then the update (which writes nothing the
         // rates of other particles read: they read the mid-step positions and the volumes).
         // Without XSPH (ε̄ = 0) the XSPH sum only multiplies 0; it is skipped when that cannot
@@ -503,31 +547,36 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
                 driftRates<false>(i);
         }
         std::size_t first = n;
+        moved2 = 0.0;
 #pragma omp for schedule(static) nowait
         for (std::size_t i = 0; i < n; ++i) {
             advanceParticle(i, dt);
             if (first == n && !particleOk(i)) first = i;
+            if (verlet) moved2 = std::max(moved2, (p_.position[i] - listPosition_[i]).squaredNorm());
         }
         reportBad(first);
+        if (verlet) foldLargest(movedEnd2_, moved2);
 #pragma omp barrier
 #pragma omp single
         {
             time_ += dt;
             ++steps_;
+            rebuildList_ = !verlet || !(movedEnd2_ <= moveLimit2);
             // The check comes before the neighbour search sees a bad position; the grid is one
             // O(n) counting sort, and throws for a runaway particle (rethrown after the region).
-            if (badParticle_ == n) {
+            if (badParticle_ == n && !gridError_ && rebuildList_) {
                 try {
-                    grid_.build(p_.position, kernel_.support());
+                    grid_.build(p_.position, listRadius());
                 } catch (...) {
                     gridError_ = std::current_exception();
                 }
             }
         }
         if (badParticle_ == n && !gridError_) {
-            // 3. Rebuild and a^{n+1} (which reads laggedVelocity_, so that the kick may
-            // change the velocities while other threads still sum), 4. kick, check.
-            computeAcceleration();
+            // 3. Rebuild (with a skin, when needed) and a^{n+1} (which reads laggedVelocity_,
+            // so that the kick may change the velocities while other threads still sum),
+            // 4. kick, check.
+            computeAcceleration(rebuildList_);
             first = n;
 #pragma omp for schedule(static) nowait
             for (std::size_t i = 0; i < n; ++i) {

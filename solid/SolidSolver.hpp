@@ -80,8 +80,12 @@ class SolidSolver {
     Real smoothingLength() const { return kernel_.h(); }
     /// The sound speed chosen by parameters().soundSpeed.
     Real soundSpeed() const { return c_; }
-    /// The neighbour list at the current positions (valid after the first step).
+    /// The neighbour list at the current positions (valid after the first step): every pair
+    /// within the support 2h, and with a skin (SolidParameters::neighbourSkin) some beyond.
     const TeamPairList& neighbours() const { return list_; }
+    /// How many times the current-configuration lists have been built (every step without a
+    /// skin).
+    long long listBuilds() const { return listBuilds_; }
 
     /// How step() chooses its threads. The results are bit-for-bit the same whatever it
     /// chooses; only the speed differs.
@@ -137,11 +141,18 @@ class SolidSolver {
     /// Throw the watchdog's NumericalError naming badParticle_, if it is a particle.
     void throwIfBad() const;
 
-    /// The neighbour list at the current positions (grid_ built on them by the caller: the
-    /// grid throws for a runaway particle, which must not happen inside a parallel region),
-    /// then a^{n+1} into accInternal_. Work-shared: every thread of a parallel region calls
-    /// it, or one thread outside any.
-    void computeAcceleration();
+    /// With `rebuild`, the neighbour list at the current positions (grid_ built on them by the
+    /// caller: the grid throws for a runaway particle, which must not happen inside a parallel
+    /// region); then a^{n+1} into accInternal_. Work-shared: every thread of a parallel region
+    /// calls it, or one thread outside any.
+    void computeAcceleration(bool rebuild);
+    /// The current-configuration list at `x` (grid_ built on x), and, for Verlet lists, where
+    /// it was built. Work-shared, ends without a barrier.
+    void buildList(std::span<const Vec> x);
+    /// Radius of the current-configuration lists: 2h (1 + neighbourSkin).
+    Real listRadius() const { return kernel_.support() * (1.0 + params_.neighbourSkin); }
+    /// Fold one thread's largest squared displacement into `shared` (from a parallel region).
+    static void foldLargest(Real& shared, Real mine);
     /// Per-particle inputs of the momentum sum: σ/ρ², R_i, M_i⁻¹ or F_i and P_i.
     void prepareParticle(std::size_t i);
     /// accInternal_ for every particle (work-shared), one instantiation per option.
@@ -174,6 +185,13 @@ class SolidSolver {
 
     CellGrid grid_;
     TeamPairList list_;
+    /// Verlet lists (neighbourSkin > 0): the positions list_ was built at; the largest squared
+    /// displacement from them of the mid-step and of the end-of-step positions this step.
+    Field<Vec> listPosition_;
+    Real movedMid2_ = 0.0;
+    Real movedEnd2_ = 0.0;
+    bool rebuildList_ = true; ///< the end of this step rebuilds list_
+    long long listBuilds_ = 0;
     bool ratesValid_ = false;
     Real time_ = 0.0;
     long long steps_ = 0;

@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 namespace floe {
 
 void TeamPairList::prepare(int threads, std::size_t points) {
@@ -11,7 +13,8 @@ void TeamPairList::prepare(int threads, std::size_t points) {
     lists_.resize(points);
 }
 
-void TeamPairList::buildSelf(std::span<const Vec> points, const CellGrid& grid, Real radius) {
+void TeamPairList::buildSelf(std::span<const Vec> points, const CellGrid& grid, Real radius,
+                             bool byIndex) {
     const std::size_t n = points.size();
     const Real r2max = radius * radius;
     Field<Index>& buf = threadPairs_[static_cast<std::size_t>(omp_get_thread_num())].pairs;
@@ -36,6 +39,7 @@ void TeamPairList::buildSelf(std::span<const Vec> points, const CellGrid& grid, 
             used += static_cast<std::size_t>((xi - points[j]).squaredNorm() < r2max) &
                     static_cast<std::size_t>(static_cast<std::size_t>(j) != i);
         });
+        if (byIndex) std::sort(out + start_[i], out + used);
     }
     // The buffer has stopped growing: the lists can point into it.
     for (std::size_t i = first; i < last; ++i) {

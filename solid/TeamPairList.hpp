@@ -24,12 +24,14 @@ class TeamPairList {
     /// `points` points (allocates only when either grows).
     void prepare(int threads, std::size_t points);
 
-    /// Pairs within `radius` among `points` (i ≠ j), as NeighbourList::buildSelf. `grid` must
-    /// have been built on `points` with a cell size ≥ radius. Every thread of the enclosing
-    /// parallel region calls it (or one thread outside any region); it ends without a barrier:
-    /// on return a thread may read the lists of the points a schedule(static) loop over all
-    /// points gives it, and after the next barrier every list.
-    void buildSelf(std::span<const Vec> points, const CellGrid& grid, Real radius);
+    /// Pairs within `radius` among `points` (i ≠ j), as NeighbourList::buildSelf, or, with
+    /// `byIndex`, each list sorted by index (an order that does not depend on the grid). `grid`
+    /// must have been built on `points` with a cell size ≥ radius. Every thread of the
+    /// enclosing parallel region calls it (or one thread outside any region); it ends without
+    /// a barrier: on return a thread may read the lists of the points a schedule(static) loop
+    /// over all points gives it, and after the next barrier every list.
+    void buildSelf(std::span<const Vec> points, const CellGrid& grid, Real radius,
+                   bool byIndex = false);
 
     std::size_t size() const { return lists_.size(); }
     std::span<const Index> of(std::size_t i) const { return lists_[i]; }
