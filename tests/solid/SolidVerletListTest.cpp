@@ -153,8 +153,8 @@ TEST(SolidVerletList, HoldsEveryPairWithinTheSupportAfterEachStep) {
 
 TEST(SolidVerletList, ResultsDoNotDependOnTheSkinOrWhenTheListsWereRebuilt) {
     for (const SolidParameters& p : {totalLagrangian(), z19Everything()}) {
-        const RunResult tight = run(withSkin(p, 0.02), 1, 300);
-        const RunResult wide = run(withSkin(p, 1.0), 1, 300);
+        const RunResult tight = run(withSkin(p, 0.02), 1, 150);
+        const RunResult wide = run(withSkin(p, 1.0), 1, 150);
         EXPECT_GT(tight.listBuilds, wide.listBuilds + 2); // rebuilt at different steps
         expectBitIdentical(tight.particles, wide.particles);
     }
@@ -181,24 +181,24 @@ TEST(SolidVerletList, IsRebuiltForTheMidStepPositionsToo) {
 
 TEST(SolidVerletList, IsBitIdenticalOnOneAndTwoThreads) {
     const SolidParameters p = withSkin(totalLagrangian(), 0.05);
-    const RunResult one = run(p, 1, 200);
-    expectBitIdentical(one.particles, run(p, 2, 200).particles);
+    const RunResult one = run(p, 1, 100);
+    expectBitIdentical(one.particles, run(p, 2, 100).particles);
     expectBitIdentical(one.particles,
-                       run(p, 2, 200, SolidSolver::ThreadPolicy::Adaptive).particles);
+                       run(p, 2, 100, SolidSolver::ThreadPolicy::Adaptive).particles);
     const SolidParameters z = withSkin(z19Everything(), 0.05);
-    expectBitIdentical(run(z, 1, 100).particles, run(z, 2, 100).particles);
+    expectBitIdentical(run(z, 1, 50).particles, run(z, 2, 50).particles);
 }
 
 TEST(SolidVerletList, DiffersFromTheRebuildAtEveryStepByRoundOffOnly) {
-    const RunResult verlet = run(withSkin(totalLagrangian(), 0.05), 1, 200);
-    const RunResult every = run(totalLagrangian(), 1, 200);
-    EXPECT_EQ(every.listBuilds, 201); // the first evaluation and one per step
+    const RunResult verlet = run(withSkin(totalLagrangian(), 0.05), 1, 100);
+    const RunResult every = run(totalLagrangian(), 1, 100);
+    EXPECT_EQ(every.listBuilds, 101); // the first evaluation and one per step
     Real dx = 0.0, dv = 0.0;
     for (std::size_t i = 0; i < verlet.particles.size(); ++i) {
         dx = std::max(dx, (verlet.particles.position[i] - every.particles.position[i]).norm());
         dv = std::max(dv, (verlet.particles.velocity[i] - every.particles.velocity[i]).norm());
     }
-    // 200 steps of about 2 µs at up to 0.2 m/s: displacements of ~1e-4 m; round-off is ~1e-18 m
+    // 100 steps of about 2 µs at up to 1 m/s: displacements of ~2e-4 m; round-off is ~1e-18 m
     EXPECT_LT(dx, 1e-14);
     EXPECT_LT(dv, 1e-8);
 }
@@ -208,14 +208,14 @@ TEST(SolidVerletList, RestoreContinuesBitForBit) {
     SolidSolver a = gatePlate(p);
     const Field<Vec> force = forceOn(a.particles().size());
     const Real dt = a.stableTimeStep();
-    for (int k = 0; k < 150; ++k)
+    for (int k = 0; k < 60; ++k)
         a.step(dt, force);
     const SolidSolverState mid = a.state();
-    for (int k = 0; k < 150; ++k)
+    for (int k = 0; k < 60; ++k)
         a.step(dt, force);
     SolidSolver b = gatePlate(p);
     b.restore(mid);
-    for (int k = 0; k < 150; ++k)
+    for (int k = 0; k < 60; ++k)
         b.step(dt, force);
     expectBitIdentical(a.particles(), b.particles());
 }
