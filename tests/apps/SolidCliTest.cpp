@@ -176,6 +176,16 @@ TEST(SolidCli, StepFactorSetsTheSolidTimeStep) {
     expectInputError(run("run " + f.string() + badOut + " --solid.cfl=1.5"), bad, {"solid.cfl"});
 }
 
+TEST(SolidCli, NeighbourSkinOutOfRangeIsBadInput) {
+    floe::test::TempDir tmp;
+    const fs::path out = tmp.path() / "out";
+    const auto f = writeCase(tmp.path(), tinyPlate(out));
+    expectInputError(run("run " + f.string() + " --solid.neighbour_skin=-0.1"), out,
+                     {"command line", "solid.neighbour_skin", "[0, 1]"});
+    expectInputError(run("run " + f.string() + " --solid.neighbour_skin=2"), out,
+                     {"solid.neighbour_skin"});
+}
+
 TEST(SolidCli, SpacingFarBelowThePlateIsBadInput) {
     floe::test::TempDir tmp;
     const fs::path out = tmp.path() / "out";
