@@ -511,7 +511,8 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
             volume_[i] = p_.mass[i] / p_.density[i];
             laggedVelocity_[i] = p_.velocity[i];
             plain = plain && plainVelocityAndVolume(p_.velocity[i], volume_[i]);
-            if (verlet) moved2 = std::max(moved2, (midPosition_[i] - listPosition_[i]).squaredNorm());
+            if (verlet)
+                moved2 = std::max(moved2, (midPosition_[i] - listPosition_[i]).squaredNorm());
         }
         if (!plain) {
 #pragma omp atomic write
@@ -552,7 +553,8 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
         for (std::size_t i = 0; i < n; ++i) {
             advanceParticle(i, dt);
             if (first == n && !particleOk(i)) first = i;
-            if (verlet) moved2 = std::max(moved2, (p_.position[i] - listPosition_[i]).squaredNorm());
+            if (verlet)
+                moved2 = std::max(moved2, (p_.position[i] - listPosition_[i]).squaredNorm());
         }
         reportBad(first);
         if (verlet) foldLargest(movedEnd2_, moved2);

@@ -1,5 +1,6 @@
 // The solid step gives bit-for-bit the same particles on one thread and on two (the project's
 // promise for any thread count), and the team-built neighbour list is NeighbourList's.
+#include "SolidBytes.hpp"
 #include "core/CellGrid.hpp"
 #include "core/NeighbourList.hpp"
 #include "solid/PlateBuilder.hpp"
@@ -18,6 +19,7 @@
 #include <vector>
 
 using namespace floe;
+using floe::test::expectBitIdentical;
 
 namespace {
 
@@ -67,23 +69,6 @@ SolidParticles run(const SolidParameters& parameters, int threads, int steps,
     }
     omp_set_num_threads(before);
     return solver.particles();
-}
-
-// Every field as bytes, so that the comparison is bit for bit (== on doubles takes −0 for +0).
-std::vector<std::pair<std::string, std::string>> bytesOf(const SolidParticles& p) {
-    std::vector<std::pair<std::string, std::string>> out;
-    p.visitFields([&](std::string_view name, const auto& field) {
-        out.emplace_back(std::string(name), std::string(reinterpret_cast<const char*>(field.data()),
-                                                        field.size() * sizeof(field[0])));
-    });
-    return out;
-}
-
-void expectBitIdentical(const SolidParticles& a, const SolidParticles& b) {
-    const auto fa = bytesOf(a), fb = bytesOf(b);
-    ASSERT_EQ(fa.size(), fb.size());
-    for (std::size_t k = 0; k < fa.size(); ++k)
-        EXPECT_TRUE(fa[k].second == fb[k].second) << "field " << fa[k].first << " differs";
 }
 
 SolidParameters withEverything(MomentumForm form) {

@@ -2,6 +2,7 @@
 // within the support whenever a sum reads them, and the results do not depend on the skin, on
 // when the lists were rebuilt, on the thread count or on a restart; against the rebuild at
 // every step (skin 0) they differ by the summation order only.
+#include "SolidBytes.hpp"
 #include "solid/PlateBuilder.hpp"
 #include "solid/SolidSolver.hpp"
 
@@ -17,6 +18,7 @@
 #include <vector>
 
 using namespace floe;
+using floe::test::expectBitIdentical;
 
 namespace {
 
@@ -89,7 +91,7 @@ struct RunResult {
 };
 
 RunResult run(const SolidParameters& parameters, int threads, int steps,
-        SolidSolver::ThreadPolicy policy = SolidSolver::ThreadPolicy::Team) {
+              SolidSolver::ThreadPolicy policy = SolidSolver::ThreadPolicy::Team) {
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
     SolidSolver solver = gatePlate(parameters);
@@ -102,30 +104,14 @@ RunResult run(const SolidParameters& parameters, int threads, int steps,
     return {solver.particles(), solver.listBuilds()};
 }
 
-std::vector<std::pair<std::string, std::string>> bytesOf(const SolidParticles& p) {
-    std::vector<std::pair<std::string, std::string>> out;
-    p.visitFields([&](std::string_view name, const auto& field) {
-        out.emplace_back(std::string(name), std::string(reinterpret_cast<const char*>(field.data()),
-                                                        field.size() * sizeof(field[0])));
-    });
-    return out;
-}
-
-void expectBitIdentical(const SolidParticles& a, const SolidParticles& b) {
-    const auto fa = bytesOf(a), fb = bytesOf(b);
-    ASSERT_EQ(fa.size(), fb.size());
-    for (std::size_t k = 0; k < fa.size(); ++k)
-        EXPECT_TRUE(fa[k].second == fb[k].second) << "field " << fa[k].first << " differs";
-}
-
 } // namespace
 
 TEST(SolidVerletList, HoldsEveryPairWithinTheSupportAfterEachStep) {
     // The halves below and above y = 40 mm squeezed together at 0.5 m/s each: the compression
     // (strain about v/c = 0.4 %) brings pairs within the support from beyond the list radius
-    // of a 0.2 % skin (3.3 µm); lists that are never rebuilt miss one (pair 837–851 by step 125). (The
-    // criterion is conservative: at twice or four times half the skin none is missed here;
-    // the next test, whose sums would see a missed pair, catches those.)
+    // of a 0.2 % skin (3.3 µm); lists that are never rebuilt miss one (pair 837–851 by step 125).
+    // (The criterion is conservative: at twice or four times half the skin none is missed here; the
+    // next test, whose sums would see a missed pair, catches those.)
     SolidSolver solver = gatePlate(withSkin(totalLagrangian(), 0.002), 0.0, 0.5);
     const Field<Vec> force = forceOn(solver.particles().size());
     const Real support = solver.kernel().support();
