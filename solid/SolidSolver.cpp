@@ -494,8 +494,10 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
     const bool verlet = params_.neighbourSkin > 0.0;
     const Real halfSkin = 0.5 * params_.neighbourSkin * kernel_.support();
     const Real moveLimit2 = halfSkin * halfSkin;
-    movedMid2_ = 0.0;
-    movedEnd2_ = 0.0;
+    // shared by the region's threads: the largest squared displacement from where the lists were
+    // built of the mid-step and of the end-of-step positions, and whether the end rebuilds
+    Real movedMid2 = 0.0, movedEnd2 = 0.0;
+    bool rebuild = true;
     // One parallel region per step. Its loops are all schedule(static) over the n particles,
     // so a thread gets the same particles in each; where a loop reads only what its own
     // particles' earlier loops wrote, it follows without a barrier (nowait).
@@ -518,11 +520,11 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
 #pragma omp atomic write
             plainState_ = false;
         }
-        if (verlet) foldLargest(movedMid2_, moved2);
+        if (verlet) foldLargest(movedMid2, moved2);
 #pragma omp barrier
         // A Verlet list must hold every pair within 2h at the mid-step positions the drift
         // reads (NaN compares false: a bad state is left to the watchdog below).
-        if (verlet && movedMid2_ > moveLimit2) {
+        if (verlet && movedMid2 > moveLimit2) {
 #pragma omp single
             {
                 try {
@@ -557,16 +559,16 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
                 moved2 = std::max(moved2, (p_.position[i] - listPosition_[i]).squaredNorm());
         }
         reportBad(first);
-        if (verlet) foldLargest(movedEnd2_, moved2);
+        if (verlet) foldLargest(movedEnd2, moved2);
 #pragma omp barrier
 #pragma omp single
         {
             time_ += dt;
             ++steps_;
-            rebuildList_ = !verlet || !(movedEnd2_ <= moveLimit2);
+            rebuild = !verlet || !(movedEnd2 <= moveLimit2);
             // The check comes before the neighbour search sees a bad position; the grid is one
             // O(n) counting sort, and throws for a runaway particle (rethrown after the region).
-            if (badParticle_ == n && !gridError_ && rebuildList_) {
+            if (badParticle_ == n && !gridError_ && rebuild) {
                 try {
                     grid_.build(p_.position, listRadius());
                 } catch (...) {
@@ -578,7 +580,7 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
             // 3. Rebuild (with a skin, when needed) and a^{n+1} (which reads laggedVelocity_,
             // so that the kick may change the velocities while other threads still sum),
             // 4. kick, check.
-            computeAcceleration(rebuildList_);
+            computeAcceleration(rebuild);
             first = n;
 #pragma omp for schedule(static) nowait
             for (std::size_t i = 0; i < n; ++i) {

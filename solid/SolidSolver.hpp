@@ -185,12 +185,8 @@ class SolidSolver {
 
     CellGrid grid_;
     TeamPairList list_;
-    /// Verlet lists (neighbourSkin > 0): the positions list_ was built at; the largest squared
-    /// displacement from them of the mid-step and of the end-of-step positions this step.
+    /// Verlet lists (neighbourSkin > 0): the positions list_ was built at.
     Field<Vec> listPosition_;
-    Real movedMid2_ = 0.0;
-    Real movedEnd2_ = 0.0;
-    bool rebuildList_ = true; ///< the end of this step rebuilds list_
     long long listBuilds_ = 0;
     bool ratesValid_ = false;
     Real time_ = 0.0;
