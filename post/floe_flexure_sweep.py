@@ -16,8 +16,11 @@ to OUTROOT/L{L}_H{H}/out. A plate longer than the base's gets case.t_end longer 
 waves' group takes to cover the extra length, (L - L_base)/c_g rounded up to 0.1 s, so that
 the last --periods periods are as steady along the whole plate as in the base case.
 
-Then it runs `floesph run` on each (skipping a run whose run.json says "completed"; a run that
-was interrupted or failed is run again from the start), and from each run takes the last
+Then it runs `floesph run` on each, and can be stopped and started again: a run whose run.json
+says "completed" is skipped, one interrupted (Ctrl-C, SIGTERM) or killed goes on from its last
+snapshot into OUTROOT/L{L}_H{H}/out_2 (out_3, ...), one that failed is reported and left
+(next_run). From
+each run (its segments joined) it takes the last
 --periods wave periods: the largest |flexure_mid - mean| and the first-harmonic amplitude of
 the flexure_mid probe, and the incident wave: by default the right-going wave separated from
 the plate's reflection between x = 0.4 and 0.65 m (post/incident_wave.py, as the validation of
@@ -38,6 +41,7 @@ import json
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 
@@ -140,6 +144,76 @@ def run_name(length, height):
     return f"L{length:g}_H{height:g}"
 
 
+def segments(out):
+    """The output folders of one sweep run in order: `out`, then `out_2`, `out_3`, ... for each
+    time it was continued from a snapshot. The last one holds the run's end; the post scripts
+    read its probes joined with the earlier ones' (floesph_post.read_probes)."""
+    found, n = [out], 2
+    while os.path.isdir(f"{out}_{n}"):
+        found.append(f"{out}_{n}")
+        n += 1
+    return found
+
+
+def next_run(case, out, floesph, threads):
+    """The floesph command that takes the sweep run `out` on, or None when it has nothing left
+    to do. By what its last segment left: "completed" in run.json is done; "failed" is reported
+    and left (it would fail again: delete the folders to run it again); otherwise (interrupted
+    by a signal, or killed outright with no run.json) it goes on from the latest snapshot of
+    any segment (the one run.json names, else the last whole one on disk: snapshots are
+    written whole or not at all) into the segment after that one. With no snapshot anywhere
+    it starts again into `out`, and empty later segments are removed."""
+    folders = segments(out)
+    try:
+        status = str(fp.read_run(folders[-1]).get("status", ""))
+    except fp.PostError:
+        status = ""
+    if status == "completed":
+        return None
+    if status.startswith("failed"):
+        print(f"floe_flexure_sweep.py: {folders[-1]} {status}; not run again (delete "
+              f"{out} and its _N segments to run it again)", file=sys.stderr)
+        return None
+    base = [floesph, "run", case, "--threads", str(threads), "--no-progress"]
+    for i in reversed(range(len(folders))):
+        snapshot = resume_point(folders[i])
+        if snapshot is not None:
+            target = folders[i + 1] if i + 1 < len(folders) else f"{out}_{len(folders) + 1}"
+            return base + ["--resume", snapshot, f"--output.dir={target}"]
+    for folder in folders[1:]:
+        shutil.rmtree(folder)
+    return base
+
+
+def run_to_end(cmd):
+    """Run `cmd` and return its exit code. A Ctrl-C reaches the run too (the terminal signals
+    the whole process group), which then stops with a snapshot to resume from: the sweep waits
+    for that instead of killing the run mid-step, as subprocess.call would."""
+    child = subprocess.Popen(cmd)
+    while True:
+        try:
+            return child.wait()
+        except KeyboardInterrupt:
+            continue
+
+
+def resume_point(folder):
+    """Absolute path of the snapshot to continue the run in `folder` from, or None."""
+    try:
+        named = fp.read_run(folder).get("resume_from")
+    except fp.PostError:
+        named = None
+    if named and os.path.isfile(named):
+        return os.path.abspath(named)
+    if not os.path.isdir(folder):
+        return None
+    try:
+        snaps = fp.list_snapshots(folder)
+    except (fp.PostError, OSError):
+        return None
+    return snaps[-1][1] if snaps else None
+
+
 def mid_flexure(outdir, periods):
     """(max |flexure_mid|, first-harmonic amplitude) over the last `periods` wave periods."""
     run = fp.read_run(outdir)
@@ -217,20 +291,20 @@ def main(argv=None):
         print(f"floe_flexure_sweep.py: {e}", file=sys.stderr)
         return 2
     for L, H, case, out in jobs:
-        cmd = [args.floesph, "run", case, "--threads", str(args.threads), "--no-progress"]
+        cmd = next_run(case, out, args.floesph, args.threads)
+        if cmd is None:
+            continue
         if args.dry_run:
             print(" ".join(cmd))
             continue
         if args.analyse_only:
             continue
-        try:
-            with open(os.path.join(out, "run.json")) as f:
-                if json.load(f).get("status") == "completed":
-                    continue
-        except (OSError, ValueError):
-            pass
         print(" ".join(cmd), flush=True)
-        rc = subprocess.call(cmd)
+        rc = run_to_end(cmd)
+        if rc in (130, 143):
+            print(f"floe_flexure_sweep.py: {case} interrupted; the same command goes on from "
+                  "its snapshot", file=sys.stderr)
+            return rc
         if rc != 0:
             print(f"floe_flexure_sweep.py: {case} ended with exit {rc}", file=sys.stderr)
     if args.dry_run:
@@ -238,8 +312,9 @@ def main(argv=None):
     rows = []
     for L, H, case, out in jobs:
         try:
-            fmax, famp, run = mid_flexure(out, args.periods)
-            a_inc, _ = incident_of(out, run, args.periods, args.incident)
+            last = segments(out)[-1]
+            fmax, famp, run = mid_flexure(last, args.periods)
+            a_inc, _ = incident_of(last, run, args.periods, args.incident)
             per_a = theory_per_amplitude(run)
             rows.append((L, H, fmax, famp, a_inc, per_a * a_inc, per_a * 0.5 * H))
         except (fa.PostError, OSError, KeyError, ValueError) as e:

@@ -46,11 +46,59 @@ def label(field):
     return f"{field} [{unit}]" if unit else field
 
 
-def read_probes(path):
+def read_probes(path, whole=True):
     """probes.csv (or the folder holding it) as a dict column name -> 1-D float array, in file
-    order. The first column is 't'. Non-finite entries ('nan', 'inf') read as such."""
+    order. The first column is 't'. Non-finite entries ('nan', 'inf') read as such.
+
+    A run resumed from another run's snapshot (`floesph run --resume`; its run.json has
+    "resumed_from") holds only the probes from the time it resumed at: with whole=True the
+    probes of the runs it continues are joined in front of them, each up to the time the next
+    one resumed from, so a run interrupted and continued reads as one run. A run it continues
+    is looked for where the snapshot was, then beside this folder under the same name (a tree
+    of output folders moved whole); when it is not found the probes start where this run
+    resumed, with a warning. PostError when the joined runs have different probe columns."""
     if os.path.isdir(path):
         path = os.path.join(path, "probes.csv")
+    probes = _read_probe_file(path)
+    if not whole:
+        return probes
+    folder, seen = os.path.dirname(os.path.abspath(path)), set()
+    while True:
+        seen.add(os.path.realpath(folder))
+        earlier = _resumed_from(folder)
+        if earlier is None:
+            return probes
+        previous, t_resume = earlier
+        if previous is None or os.path.realpath(previous) in seen:
+            print(f"warning: {folder} was resumed from a run that is not here; its probes "
+                  f"start at t = {t_resume:g} s", file=sys.stderr)
+            return probes
+        before = _read_probe_file(os.path.join(previous, "probes.csv"))
+        if list(before) != list(probes):
+            raise PostError(f"{folder} was resumed from {previous}, whose probes.csv has other "
+                            f"columns ({', '.join(before)} against {', '.join(probes)})")
+        keep = before["t"] < t_resume - 1e-9 * max(1.0, abs(t_resume))
+        probes = {name: np.concatenate([before[name][keep], probes[name]]) for name in probes}
+        folder = previous
+
+
+def _resumed_from(folder):
+    """(folder of the run this one resumed from or None when it is not found, resume time), or
+    None when this run was not resumed (or has no readable run.json)."""
+    try:
+        with open(os.path.join(folder, "run.json"), encoding="utf-8") as f:
+            info = json.load(f).get("resumed_from")
+        snapshot, t = info["snapshot"], float(info["time"])
+    except (OSError, ValueError, AttributeError, KeyError, TypeError):
+        return None
+    recorded = os.path.dirname(snapshot)
+    for candidate in (recorded, os.path.join(os.path.dirname(folder), os.path.basename(recorded))):
+        if os.path.isfile(os.path.join(candidate, "probes.csv")):
+            return candidate, t
+    return None, t
+
+
+def _read_probe_file(path):
     if not os.path.isfile(path):
         raise PostError(f"no probe file {path}")
     with open(path, encoding="utf-8") as f:

@@ -1,5 +1,6 @@
 """post/floe_flexure_sweep.py: the case variants it writes, and its reading of a finished run."""
 
+import json
 import os
 import tempfile
 import unittest
@@ -78,21 +79,83 @@ class Reading(unittest.TestCase):
             with self.assertRaises(sweep.fa.PostError):
                 sweep.incident_of(folder, sweep.fp.read_run(folder), 5, "gauge")
 
-    def test_completed_runs_are_skipped_and_others_run_again(self):
+    def test_each_run_is_skipped_continued_or_started_by_what_it_left(self):
         with tempfile.TemporaryDirectory() as folder:
             log = os.path.join(folder, "calls.log")
             fake = os.path.join(folder, "fake_floesph")
             with open(fake, "w") as f:
-                f.write(f"#!/bin/sh\necho \"$2\" >> {log}\n")
+                f.write(f"#!/bin/sh\necho \"$@\" >> {log}\n")
             os.chmod(fake, 0o755)
-            for name, status in (("L0.5_H0.01", "completed"), ("L1.5_H0.01", "interrupted")):
-                syn.write_run(os.path.join(folder, name, "out"), {}, None, status=status)
-            rc, _ = quiet(sweep.main, [folder, "--base", BASE, "--lengths", "0.5", "1.5",
+            out = {L: os.path.join(folder, f"L{L}_H0.01", "out") for L in
+                   ("0.5", "0.7", "1", "1.5", "2")}
+            syn.write_run(out["0.5"], {}, None, status="completed")
+            syn.write_run(out["2"], {}, None, status="failed: body_1 left the tank")
+            # interrupted by a signal: run.json names the snapshot to go on from
+            syn.write_run(out["1.5"], {}, None, status="interrupted")
+            with open(os.path.join(out["1.5"], "run.json")) as f:
+                report = json.load(f)
+            report["resume_from"] = os.path.join(out["1.5"], "snap_000004.h5")
+            with open(os.path.join(out["1.5"], "run.json"), "w") as f:
+                json.dump(report, f)
+            plate = np.zeros((2, 2))
+            syn.write_snapshot(out["1.5"], 4, 2.0, plate, plate)
+            # killed outright: no run.json, two whole snapshots
+            for i, t in enumerate((0.0, 0.5)):
+                syn.write_snapshot(out["1"], i, t, plate, plate)
+            lengths = ["0.5", "0.7", "1", "1.5", "2"]
+            rc, _ = quiet(sweep.main, [folder, "--base", BASE, "--lengths", *lengths,
                                        "--heights", "0.01", "--floesph", fake])
             with open(log) as f:
-                calls = f.read().split()
-            self.assertEqual(calls, [os.path.join(folder, "L1.5_H0.01", "case.ini")])
+                calls = [line.split() for line in f if line.strip()]
+            case = {L: os.path.join(folder, f"L{L}_H0.01", "case.ini") for L in lengths}
+            self.assertEqual([c[1] for c in calls], [case["0.7"], case["1"], case["1.5"]])
+            self.assertNotIn("--resume", calls[0])
+            self.assertEqual(calls[1][calls[1].index("--resume") + 1],
+                             os.path.join(out["1"], "snap_000001.h5"))
+            self.assertIn(f"--output.dir={out['1']}_2", calls[1])
+            self.assertEqual(calls[2][calls[2].index("--resume") + 1],
+                             os.path.join(out["1.5"], "snap_000004.h5"))
+            self.assertIn(f"--output.dir={out['1.5']}_2", calls[2])
             self.assertEqual(rc, 1)  # the fake runs wrote nothing to analyse
+
+    def test_a_segment_killed_before_its_first_snapshot_is_run_again_in_place(self):
+        with tempfile.TemporaryDirectory() as folder:
+            out = os.path.join(folder, "out")
+            plate = np.zeros((2, 2))
+            syn.write_snapshot(out, 0, 0.0, plate, plate)
+            syn.write_snapshot(out, 1, 0.5, plate, plate)
+            syn.write_snapshot(out + "_2", 0, 0.5, plate, plate)
+            syn.write_snapshot(out + "_2", 1, 1.0, plate, plate)
+            os.makedirs(out + "_3")
+            self.assertEqual(sweep.segments(out), [out, out + "_2", out + "_3"])
+            cmd = sweep.next_run("c.ini", out, "floesph", 2)
+            self.assertEqual(cmd[cmd.index("--resume") + 1],
+                             os.path.join(out + "_2", "snap_000001.h5"))
+            self.assertEqual(cmd[-1], f"--output.dir={out}_3")
+            syn.write_run(out + "_3", {}, None, status="completed")
+            self.assertIsNone(sweep.next_run("c.ini", out, "floesph", 2))
+
+    def test_with_no_snapshot_anywhere_the_run_starts_again(self):
+        with tempfile.TemporaryDirectory() as folder:
+            out = os.path.join(folder, "out")
+            syn.write_run(out, {}, None, status="interrupted")
+            os.makedirs(out + "_2")
+            cmd = sweep.next_run("c.ini", out, "floesph", 2)
+            self.assertEqual(cmd, ["floesph", "run", "c.ini", "--threads", "2", "--no-progress"])
+            self.assertEqual(sweep.segments(out), [out])
+
+    def test_an_interrupted_run_stops_the_sweep(self):
+        with tempfile.TemporaryDirectory() as folder:
+            log = os.path.join(folder, "calls.log")
+            fake = os.path.join(folder, "fake_floesph")
+            with open(fake, "w") as f:
+                f.write(f"#!/bin/sh\necho \"$2\" >> {log}\nexit 130\n")
+            os.chmod(fake, 0o755)
+            rc, _ = quiet(sweep.main, [folder, "--base", BASE, "--lengths", "0.5", "1.5",
+                                       "--heights", "0.01", "--floesph", fake])
+            self.assertEqual(rc, 130)
+            with open(log) as f:
+                self.assertEqual(len(f.read().split()), 1)
 
     def test_dry_run_writes_case_files_only(self):
         with tempfile.TemporaryDirectory() as folder:
