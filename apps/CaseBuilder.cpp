@@ -207,11 +207,10 @@ void checkSiteCount(const CaseConfig& c, const Box& b, Real dx, const std::strin
         c.fail("case.dx", m.str());
     }
 }
-} // namespace
 
-FluidSetup buildFluidCase(const CaseConfig& c) {
-    FluidSetup s;
-    FluidParameters& p = s.params;
+/// [case] and [fluid]: the fluid's parameters (the watchdog domain is set later, from the tank).
+FluidParameters readFluidParameters(const CaseConfig& c) {
+    FluidParameters p;
     p.dx = c.requiredReal("case.dx", 1e-9, 1e3, "a positive length in metres");
     if (p.dx <= 0.0) c.fail("case.dx", "must be positive");
     p.kappa = c.real("case.kappa", 1.3, 1.0, 2.5, "a ratio h/dx in [1, 2.5]");
@@ -229,72 +228,82 @@ FluidSetup buildFluidCase(const CaseConfig& c) {
     p.xsph = c.real("fluid.xsph", 0.0, 0.0, 1.0, "a coefficient in [0, 1]");
     p.cfl = c.real("fluid.cfl", 0.2, 1e-6, 1.0, "a factor in (0, 1]");
     p.reorderInterval = c.integer("fluid.reorder_interval", 25, 0, 1000000);
-    const bool hydrostatic = c.boolean("fluid.hydrostatic", true);
+    return p;
+}
 
-    const Real h = p.kappa * p.dx;
-    const int defaultLayers = static_cast<int>(std::ceil(2.0 * h / p.dx - 1e-9));
-    const int layers = c.integer("geometry.wall_layers", defaultLayers, 1, 20);
-    const Real dV = std::pow(p.dx, kDim);
+/// Which sides of the tank have walls (geometry.tank_walls).
+struct TankSides {
+    bool left = false, right = false, bottom = false, top = false;
+};
 
-    // The tank: walls on the chosen sides of its interior.
-    bool haveTank = c.has("geometry.tank");
-    bool leftWall = false, bottomWall = false;
-    if (haveTank) {
-        s.tank = readBox(c, c.value("geometry.tank"), "geometry.tank");
-        checkWholeCells(s.tank, p.dx, "geometry.tank", s.warnings);
-        checkSiteCount(c, s.tank, p.dx, "geometry.tank");
-        bool left = false, right = false, bottom = false, top = false;
-        std::istringstream sides(c.text("geometry.tank_walls", "left right bottom"));
-        for (std::string w; sides >> w;) {
-            if (w == "left")
-                left = true;
-            else if (w == "right")
-                right = true;
-            else if (w == "bottom")
-                bottom = true;
-            else if (w == "top")
-                top = true;
-            else
-                c.fail("geometry.tank_walls",
-                       "unknown side '" + w + "'; allowed: left right bottom top");
-        }
-        Box outer = s.tank;
-        const Real t = layers * p.dx;
-        outer.lo.array() -= t;
-        outer.hi.array() += t;
-        BoundaryParticles walls;
-        walls.name = "walls";
-        for (const Vec& x : fillBox(outer, p.dx)) {
-            const bool inside = s.tank.contains(x);
-            if (inside) continue;
-            const bool onSide = (left && x[0] < s.tank.lo[0]) || (right && x[0] > s.tank.hi[0]) ||
-                                (bottom && x[kUp] < s.tank.lo[kUp]) ||
-                                (top && x[kUp] > s.tank.hi[kUp]);
-            // without a top wall, the side walls end at the tank's top
-            if (onSide && (top || x[kUp] < s.tank.hi[kUp])) walls.add(x, dV);
-        }
-        leftWall = left;
-        bottomWall = bottom;
-        if (walls.size() == 0) c.fail("geometry.tank_walls", "no wall particles were made");
-        s.boundaries.push_back(std::move(walls));
+TankSides readTankSides(const CaseConfig& c) {
+    TankSides t;
+    std::istringstream sides(c.text("geometry.tank_walls", "left right bottom"));
+    for (std::string w; sides >> w;) {
+        if (w == "left")
+            t.left = true;
+        else if (w == "right")
+            t.right = true;
+        else if (w == "bottom")
+            t.bottom = true;
+        else if (w == "top")
+            t.top = true;
+        else
+            c.fail("geometry.tank_walls", "unknown side '" + w + "'; allowed: left right bottom top");
     }
+    return t;
+}
 
-    // Solid wall blocks (obstacles, the rigid wall above a gate's clamp).
+/// The tank's wall particles: `layers` layers outside the interior on the chosen sides.
+BoundaryParticles buildTankWalls(const CaseConfig& c, const Box& tank, const TankSides& sides,
+                                 int layers, Real dx) {
+    Box outer = tank;
+    const Real t = layers * dx;
+    outer.lo.array() -= t;
+    outer.hi.array() += t;
+    BoundaryParticles walls;
+    walls.name = "walls";
+    const Real dV = std::pow(dx, kDim);
+    for (const Vec& x : fillBox(outer, dx)) {
+        if (tank.contains(x)) continue;
+        const bool onSide = (sides.left && x[0] < tank.lo[0]) ||
+                            (sides.right && x[0] > tank.hi[0]) ||
+                            (sides.bottom && x[kUp] < tank.lo[kUp]) ||
+                            (sides.top && x[kUp] > tank.hi[kUp]);
+        // without a top wall, the side walls end at the tank's top
+        if (onSide && (sides.top || x[kUp] < tank.hi[kUp])) walls.add(x, dV);
+    }
+    if (walls.size() == 0) c.fail("geometry.tank_walls", "no wall particles were made");
+    return walls;
+}
+
+/// Solid wall blocks (obstacles, the rigid wall above a gate's clamp), added to s.boundaries;
+/// returns their boxes.
+std::vector<Box> buildWallBlocks(const CaseConfig& c, Real dx, FluidSetup& s) {
     std::vector<Box> wallBlocks;
+    const Real dV = std::pow(dx, kDim);
     for (const CaseValue& v : c.all("geometry.wall_block")) {
         const Box b = readBox(c, v, "geometry.wall_block");
-        checkWholeCells(b, p.dx, v.where + ": geometry.wall_block", s.warnings);
-        checkSiteCount(c, b, p.dx, v.where + ": geometry.wall_block");
+        checkWholeCells(b, dx, v.where + ": geometry.wall_block", s.warnings);
+        checkSiteCount(c, b, dx, v.where + ": geometry.wall_block");
         wallBlocks.push_back(b);
         BoundaryParticles blk;
         blk.name = "wall_block_" + std::to_string(wallBlocks.size());
-        for (const Vec& x : fillBox(b, p.dx))
+        for (const Vec& x : fillBox(b, dx))
             blk.add(x, dV);
         s.boundaries.push_back(std::move(blk));
     }
+    return wallBlocks;
+}
 
-    // Water blocks, in hydrostatic equilibrium below their own top if asked.
+/// Water blocks into s.fluid (and their extent into s.water), in hydrostatic equilibrium below
+/// their own top if asked (fluid.hydrostatic). Each must lie in the tank, when there is one,
+/// and clear of every wall block.
+void buildWaterBlocks(const CaseConfig& c, const FluidParameters& p, bool haveTank,
+                      const std::vector<Box>& wallBlocks, FluidSetup& s) {
+    const bool hydrostatic = c.boolean("fluid.hydrostatic", true);
     const TaitEos eos(p.rho0, p.soundSpeed, p.gamma);
+    const Real dV = std::pow(p.dx, kDim);
     const auto& blocks = c.all("geometry.fluid_block");
     s.water.lo = Vec::Constant(kInf);
     s.water.hi = Vec::Constant(-kInf);
@@ -333,6 +342,43 @@ FluidSetup buildFluidCase(const CaseConfig& c) {
             s.fluid.add(x, rho, rho * dV); // V = dx^d initially, whatever the density
         }
     }
+}
+
+/// The watchdog's domain: the tank with its walls and generous head room for splashes, or
+/// everywhere without a tank.
+void setWatchdogDomain(FluidParameters& p, const Box* tank, int layers) {
+    if (tank == nullptr) {
+        p.domainMin = Vec::Constant(-kInf);
+        p.domainMax = Vec::Constant(kInf);
+        return;
+    }
+    const Real t = layers * p.dx;
+    const Real height = tank->hi[kUp] - tank->lo[kUp];
+    p.domainMin = tank->lo.array() - t;
+    p.domainMax = tank->hi.array() + t;
+    p.domainMax[kUp] = tank->hi[kUp] + 2.0 * height + t;
+}
+} // namespace
+
+FluidSetup buildFluidCase(const CaseConfig& c) {
+    FluidSetup s;
+    s.params = readFluidParameters(c);
+    FluidParameters& p = s.params;
+    const Real h = p.kappa * p.dx;
+    const int defaultLayers = static_cast<int>(std::ceil(2.0 * h / p.dx - 1e-9));
+    const int layers = c.integer("geometry.wall_layers", defaultLayers, 1, 20);
+
+    const bool haveTank = c.has("geometry.tank");
+    TankSides sides;
+    if (haveTank) {
+        s.tank = readBox(c, c.value("geometry.tank"), "geometry.tank");
+        checkWholeCells(s.tank, p.dx, "geometry.tank", s.warnings);
+        checkSiteCount(c, s.tank, p.dx, "geometry.tank");
+        sides = readTankSides(c);
+        s.boundaries.push_back(buildTankWalls(c, s.tank, sides, layers, p.dx));
+    }
+    const std::vector<Box> wallBlocks = buildWallBlocks(c, p.dx, s);
+    buildWaterBlocks(c, p, haveTank, wallBlocks, s);
     if (!haveTank && wallBlocks.empty())
         s.warnings.push_back("no geometry.tank and no geometry.wall_block: the fluid is unbounded");
 
@@ -340,24 +386,13 @@ FluidSetup buildFluidCase(const CaseConfig& c) {
         if (!haveTank)
             c.fail("wavemaker.period",
                    "a wavemaker needs geometry.tank (its floor sets the depth)");
-        s.boundaries.push_back(buildWavemaker(c, s, layers, leftWall, bottomWall));
+        s.boundaries.push_back(buildWavemaker(c, s, layers, sides.left, sides.bottom));
     }
     if (hasSection(c, "sponge")) {
         if (!haveTank) c.fail("sponge.start", "a sponge layer needs geometry.tank");
         s.sponge.emplace(readSponge(c, s));
     }
-
-    // Watchdog domain: the tank with its walls, and generous head room for splashes.
-    if (haveTank) {
-        const Real t = layers * p.dx;
-        const Real height = s.tank.hi[kUp] - s.tank.lo[kUp];
-        p.domainMin = s.tank.lo.array() - t;
-        p.domainMax = s.tank.hi.array() + t;
-        p.domainMax[kUp] = s.tank.hi[kUp] + 2.0 * height + t;
-    } else {
-        p.domainMin = Vec::Constant(-kInf);
-        p.domainMax = Vec::Constant(kInf);
-    }
+    setWatchdogDomain(p, haveTank ? &s.tank : nullptr, layers);
     return s;
 }
 
