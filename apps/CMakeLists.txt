@@ -1,6 +1,6 @@
 add_subdirectory(io)
 
-add_library(floesph_app BodyWatch.cpp CaseLoads.cpp CaseSchema.cpp CaseConfig.cpp CaseBuilder.cpp Compare.cpp CoupledCase.cpp Interrupt.cpp Probes.cpp ProbeLine.cpp Plots.cpp RestartState.cpp Resume.cpp Run.cpp SolidProbes.cpp SolidCase.cpp Simulation.cpp TipError.cpp TipReferences.cpp)
+add_library(floesph_app BodyWatch.cpp CaseLoads.cpp CaseSchema.cpp CaseConfig.cpp CaseBuilder.cpp Compare.cpp CoupledCase.cpp Interrupt.cpp Probes.cpp ProbeLine.cpp Plots.cpp RestartState.cpp Resume.cpp Run.cpp RunLoop.cpp SolidProbes.cpp SolidCase.cpp Simulation.cpp TipError.cpp TipReferences.cpp)
 target_link_libraries(floesph_app PUBLIC floesph_fluid floesph_waves floesph_solid floesph_coupling floesph_io Boost::program_options PRIVATE floesph_warnings)
 target_compile_definitions(floesph_app PRIVATE
   FLOESPH_VERSION="${PROJECT_VERSION}"

@@ -249,7 +249,8 @@ TankSides readTankSides(const CaseConfig& c) {
         else if (w == "top")
             t.top = true;
         else
-            c.fail("geometry.tank_walls", "unknown side '" + w + "'; allowed: left right bottom top");
+            c.fail("geometry.tank_walls",
+                   "unknown side '" + w + "'; allowed: left right bottom top");
     }
     return t;
 }
@@ -266,10 +267,9 @@ BoundaryParticles buildTankWalls(const CaseConfig& c, const Box& tank, const Tan
     const Real dV = std::pow(dx, kDim);
     for (const Vec& x : fillBox(outer, dx)) {
         if (tank.contains(x)) continue;
-        const bool onSide = (sides.left && x[0] < tank.lo[0]) ||
-                            (sides.right && x[0] > tank.hi[0]) ||
-                            (sides.bottom && x[kUp] < tank.lo[kUp]) ||
-                            (sides.top && x[kUp] > tank.hi[kUp]);
+        const bool onSide =
+            (sides.left && x[0] < tank.lo[0]) || (sides.right && x[0] > tank.hi[0]) ||
+            (sides.bottom && x[kUp] < tank.lo[kUp]) || (sides.top && x[kUp] > tank.hi[kUp]);
         // without a top wall, the side walls end at the tank's top
         if (onSide && (sides.top || x[kUp] < tank.hi[kUp])) walls.add(x, dV);
     }

@@ -4,31 +4,16 @@
 #include "apps/CaseConfig.hpp"
 #include "apps/Interrupt.hpp"
 #include "apps/Plots.hpp"
-#include "apps/Probes.hpp"
-#include "apps/RestartState.hpp"
-#include "apps/Resume.hpp"
+#include "apps/RunLoop.hpp"
 #include "apps/Simulation.hpp"
-#include "apps/io/OutputError.hpp"
-#include "apps/io/ProbeWriter.hpp"
-#include "apps/io/Progress.hpp"
-#include "apps/io/RunReport.hpp"
-#include "apps/io/SnapshotWriter.hpp"
-#include "core/Clock.hpp"
 #include "core/Error.hpp"
 #include "fluid/FluidSolver.hpp"
 
 #include <omp.h>
 
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
-#include <optional>
 #include <regex>
-
-#ifndef FLOESPH_VERSION
-#define FLOESPH_VERSION "unknown"
-#endif
 
 namespace fs = std::filesystem;
 
@@ -201,126 +186,12 @@ int runLoadedCase(const fs::path& caseFile, const CaseConfig& config, const RunO
     // From here on a signal stops the run cleanly between two steps (apps/Interrupt.hpp).
     const InterruptGuard interrupts;
 
-    // 2. One loop for whatever the case holds (apps/Simulation.hpp).
-    std::optional<io::SnapshotWriter> snapshots;
-    std::optional<io::ProbeWriter> probeFile;
-    io::RunReport report;
-    report.set("version", std::string(FLOESPH_VERSION));
-    report.set("case_file", fs::absolute(caseFile).string());
-    report.set("case", config.flattened());
-    sim->describe(report, threads);
-
-    // A run resumed exactly continues the clock of the run it continues: same origin of the
-    // output times, same compensation (apps/RestartState.hpp).
-    const std::optional<DriverState>& resumed = sim->driverState();
-    Clock clock(settings.tEnd, settings.snapshotInterval,
-                resumed ? resumed->clockOrigin : sim->startTime());
-    if (resumed) clock.restore(resumed->time, resumed->compensation, resumed->outputIndex);
-    std::vector<Real> probeValues;
-    io::Progress progress(settings.tEnd, options.progress ? stderr : nullptr);
-    Real nextProbe = 0.0, lastProbe = -1.0, lastSnapshot = -1.0;
-    fs::path lastSnapshotFile;
-    auto sampleProbes = [&] {
-        sim->sampleProbes(clock.time(), probeValues);
-        probeFile->write(clock.time(), probeValues);
-        nextProbe = clock.time() + settings.probeInterval;
-        lastProbe = clock.time();
-    };
-    auto writeSnapshot = [&] {
-        lastSnapshotFile = settings.outDir / io::SnapshotWriter::fileName(snapshots->count());
-        const DriverState d{clock.origin(), clock.time(), clock.compensation(), clock.outputIndex(),
-                            nextProbe};
-        snapshots->write(clock.time(), sim->startStep() + clock.steps(), sim->snapshotSets(),
-                         sim->restartArrays(d));
-        lastSnapshot = clock.time();
-    };
-    const auto wall0 = std::chrono::steady_clock::now();
-    auto wallSeconds = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    };
+    // 2. One loop for whatever the case holds (apps/Simulation.hpp, apps/RunLoop.hpp).
     RunSummary sum;
-    auto finish = [&](const std::string& status) {
-        sum.status = status;
-        report.set("status", status);
-        sim->summarise(report, sum, clock.time(), clock.steps(), wallSeconds());
-        report.set("snapshots", static_cast<long long>(snapshots ? snapshots->count() : 0));
-        report.write(settings.outDir / "run.json");
-        if (summary) *summary = sum;
-    };
-    auto snapshotCount = [&] { return snapshots ? snapshots->count() : std::size_t{0}; };
-
-    try {
-        snapshots.emplace(settings.outDir);
-        probeFile.emplace(settings.outDir / "probes.csv", sim->probeNames());
-        sim->initialise();
-        sampleProbes();
-        if (resumed) nextProbe = resumed->nextProbe; // the schedule of the run continued
-        writeSnapshot();
-        while (!clock.finished() && InterruptGuard::caught() == 0) {
-            const Real dt = clock.proposeStep(sim->stableTimeStep());
-            sim->step(clock.time(), dt);
-            const bool output = clock.advance(dt);
-            sim->afterStep(clock.time());
-            if (clock.time() + 1e-12 >= nextProbe || output) sampleProbes();
-            if (output) writeSnapshot();
-            progress.update(clock.time(), clock.steps(), dt, sim->lastSubSteps());
-        }
-        progress.finish();
-        if (const int sig = InterruptGuard::caught(); sig != 0 && !clock.finished()) {
-            // The step in progress is done: the state now is a whole one, written out as
-            // the snapshot to resume from.
-            // The extra probe line keeps the schedule: a resumed run samples when this one
-            // would have.
-            const Real due = nextProbe;
-            if (lastProbe != clock.time()) sampleProbes();
-            nextProbe = due;
-            if (lastSnapshot != clock.time()) writeSnapshot();
-            probeFile->close();
-            report.set("signal", std::string(signalName(sig)));
-            report.set("resume_from", fs::absolute(lastSnapshotFile).string());
-            const std::string cmd = resumeCommand(caseFile, options, threads, settings.outDir,
-                                                  fs::absolute(lastSnapshotFile));
-            report.set("resume_command", cmd);
-            finish("interrupted");
-            std::cerr << "floesph: interrupted by " << signalName(sig) << " at t = " << clock.time()
-                      << " s (step " << sim->startStep() + clock.steps() << "); snapshot "
-                      << lastSnapshotFile.string() << " written, with "
-                      << "the probes and run.json\n"
-                      << "floesph: to continue: " << cmd << "\n";
-            return 128 + sig;
-        }
-        probeFile->close();
-    } catch (const NumericalError& e) {
-        progress.finish();
-        try {
-            if (probeFile) probeFile->flush();
-            finish(std::string("failed: ") + e.what());
-        } catch (const io::OutputError& w) {
-            std::cerr << "floesph: error: " << w.what() << "\n";
-        }
-        reportNumericalFailure(e, snapshotCount(), settings.outDir);
-        return 1;
-    } catch (const io::OutputError& e) {
-        progress.finish();
-        std::cerr << "floesph: error: the output could not be written: " << e.what() << "\n";
-        try {
-            // run.json, when the disk still takes it: written whole or not at all.
-            finish(std::string("failed: output: ") + e.what());
-        } catch (const io::OutputError&) {
-        }
-        std::cerr << "floesph: the " << snapshotCount()
-                  << " snapshot(s) and the probes written before it are kept in "
-                  << settings.outDir.string() << "\n";
-        return 1;
-    }
-    try {
-        finish("completed");
-    } catch (const io::OutputError& e) {
-        std::cerr << "floesph: error: the output could not be written: " << e.what() << "\n";
-        return 1;
-    }
-    std::cerr << sim->doneLine(clock.steps(), wallSeconds(), threads) << "\n";
-    std::cerr << errorLines(sum.references, std::min<Real>(0.4, clock.time()));
+    const int rc = RunLoop(*sim, caseFile, config, options, threads).run(sum);
+    if (summary) *summary = sum;
+    if (rc != 0) return rc;
+    std::cerr << errorLines(sum.references, std::min<Real>(0.4, sum.tReached));
     if (options.plots && !settings.plots.empty())
         if (!makePlots(settings.plots, settings.outDir)) return 3;
     return 0;
