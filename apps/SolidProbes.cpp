@@ -20,19 +20,23 @@ Real boxDistance(const Vec& x, const Vec& lo, const Vec& hi) {
     return (lo - x).cwiseMax(x - hi).cwiseMax(Vec::Zero()).norm();
 }
 
-} // namespace
+const char* const kUsage =
+    "expected NAME TYPE ARGS with TYPE one of (solid mode): tip_dx X Y | tip_dy X Y | "
+    "von_mises_max | energy | surge [X Y] | heave [X Y] | pitch [X Y] | flexure X [Y] | "
+    "mooring_tension I";
 
-SolidProbes SolidProbes::fromCase(const CaseConfig& c, const SolidParticles& particles, Real dx,
-                                  bool skipFluidTypes, const SolidBodies& bodies,
-                                  std::size_t moorings) {
-    SolidProbes probes;
-    probes.bodies_ = bodies;
-    if (probes.bodies_.empty()) probes.bodies_.push_back(SolidBody{"body_1", 0, particles.size()});
-    std::vector<Vec> lo(probes.bodies_.size()), hi(probes.bodies_.size());
-    for (std::size_t b = 0; b < probes.bodies_.size(); ++b)
-        initialBounds(particles, probes.bodies_[b], lo[b], hi[b]);
-    // The body nearest x (axes: which coordinates count), ties to the earlier body.
-    auto nearestBody = [&](const Vec& x, bool xOnly) {
+/// What parsing a probe line reads besides the line: the particles, their spacing, the bodies
+/// with their initial bounding boxes, and how many mooring lines the case has.
+struct ProbeContext {
+    const CaseConfig& c;
+    const SolidParticles& particles;
+    Real dx;
+    const SolidBodies& bodies;
+    std::size_t moorings;
+    std::vector<Vec> lo, hi; ///< each body's initial bounding box
+
+    /// The body nearest x (xOnly: by the x coordinate alone), ties to the earlier body.
+    std::size_t nearestBody(const Vec& x, bool xOnly) const {
         std::size_t best = 0;
         Real dbest = std::numeric_limits<Real>::max();
         for (std::size_t b = 0; b < lo.size(); ++b) {
@@ -45,96 +49,132 @@ SolidProbes SolidProbes::fromCase(const CaseConfig& c, const SolidParticles& par
             }
         }
         return best;
-    };
-    const std::string usage =
-        "expected NAME TYPE ARGS with TYPE one of (solid mode): tip_dx X Y | tip_dy X Y | "
-        "von_mises_max | energy | surge [X Y] | heave [X Y] | pitch [X Y] | flexure X [Y] | "
-        "mooring_tension I";
-    for (const ProbeLine& pl : probeLines(c, usage)) {
-        const CaseValue& v = pl.line;
-        const std::string& name = pl.name;
+    }
+
+    /// The particles of [begin, end) nearest `point` (all those within round-off of the
+    /// nearest); InputError naming the line when the nearest is more than one spacing away.
+    std::vector<Index> nearestParticles(const ProbeLine& pl, const Vec& point, std::size_t begin,
+                                        std::size_t end, const std::string& tooFar) const {
+        Real dmin = std::numeric_limits<Real>::max();
+        for (std::size_t i = begin; i < end; ++i)
+            dmin = std::min(dmin, (particles.initialPosition[i] - point).norm());
+        if (!(dmin <= dx)) CaseConfig::fail(pl.line, "probes.probe", tooFar);
+        std::vector<Index> out;
+        for (std::size_t i = begin; i < end; ++i)
+            if ((particles.initialPosition[i] - point).norm() <= dmin + 1e-6 * dx)
+                out.push_back(static_cast<Index>(i));
+        return out;
+    }
+
+    std::vector<Real> reals(const ProbeLine& pl, std::size_t count) const {
+        return c.reals(pl.args, "probes.probe (" + pl.name + ")", count);
+    }
+};
+
+/// tip_dx X Y / tip_dy X Y: the particles nearest the point.
+void parseTip(const ProbeContext& ctx, const ProbeLine& pl, SolidProbeSpec& p) {
+    const auto xs = ctx.reals(pl, kDim);
+    p.kind = pl.type == "tip_dx" ? SolidProbeSpec::Kind::TipDx : SolidProbeSpec::Kind::TipDy;
+    for (int d = 0; d < kDim; ++d)
+        p.point[d] = xs[d];
+    p.particles =
+        ctx.nearestParticles(pl, p.point, 0, ctx.particles.size(),
+                             "probe '" + pl.name + "': no solid particle within one spacing (" +
+                                 std::to_string(ctx.dx) + " m) of the point");
+}
+
+/// surge / heave / pitch [X Y]: the body's rigid motion; the point picks the body.
+void parseBodyMotion(const ProbeContext& ctx, const ProbeLine& pl, SolidProbeSpec& p) {
+    p.kind = pl.type == "surge"   ? SolidProbeSpec::Kind::Surge
+             : pl.type == "heave" ? SolidProbeSpec::Kind::Heave
+                                  : SolidProbeSpec::Kind::Pitch;
+    const auto xs = ctx.reals(pl, 0);
+    if (xs.size() != 0 && xs.size() != static_cast<std::size_t>(kDim))
+        CaseConfig::fail(pl.line, "probes.probe",
+                         "probe '" + pl.name + "': " + pl.type +
+                             " takes no argument or a point X Y (picks the body)");
+    if (!xs.empty()) {
+        p.point << xs[0], xs[1];
+        p.body = ctx.nearestBody(p.point, false);
+    }
+}
+
+/// flexure X [Y]: the mid-thickness particles at initial x = X of the body nearest.
+void parseFlexure(const ProbeContext& ctx, const ProbeLine& pl, SolidProbeSpec& p) {
+    p.kind = SolidProbeSpec::Kind::Flexure;
+    const auto xs = ctx.reals(pl, 0);
+    if (xs.empty() || xs.size() > 2)
+        CaseConfig::fail(pl.line, "probes.probe",
+                         "probe '" + pl.name +
+                             "': flexure takes X [Y] (initial x of the "
+                             "mid-thickness point; Y picks the body)");
+    p.point << xs[0], xs.size() > 1 ? xs[1] : 0.0;
+    p.body = ctx.nearestBody(p.point, xs.size() == 1);
+    const SolidBody& body = ctx.bodies[p.body];
+    const Vec& lo = ctx.lo[p.body];
+    const Vec& hi = ctx.hi[p.body];
+    const Vec mid(p.point[0], 0.5 * (lo[kUp] + hi[kUp]));
+    p.particles = ctx.nearestParticles(
+        pl, mid, body.begin, body.end,
+        "probe '" + pl.name + "': x = " + std::to_string(p.point[0]) +
+            " is not within one spacing of " + body.name + " (initial x from " +
+            std::to_string(lo[0]) + " to " + std::to_string(hi[0]) + ")");
+}
+
+/// mooring_tension I: line I in case order.
+void parseTension(const ProbeContext& ctx, const ProbeLine& pl, SolidProbeSpec& p) {
+    p.kind = SolidProbeSpec::Kind::Tension;
+    const Real k = ctx.reals(pl, 1)[0];
+    if (!(k >= 1.0 && k <= static_cast<Real>(ctx.moorings) && k == std::floor(k)))
+        CaseConfig::fail(pl.line, "probes.probe",
+                         "probe '" + pl.name + "': mooring_tension takes the line's number, 1 to " +
+                             std::to_string(ctx.moorings) + " (mooring.line in case order)");
+    p.line = static_cast<std::size_t>(k) - 1;
+}
+
+/// von_mises_max / energy: of the whole solid, no arguments.
+void parseWholeSolid(const ProbeLine& pl, SolidProbeSpec& p) {
+    p.kind = pl.type == "energy" ? SolidProbeSpec::Kind::Energy : SolidProbeSpec::Kind::VonMisesMax;
+    std::istringstream extra(pl.args.text);
+    std::string tok;
+    if (extra >> tok) CaseConfig::fail(pl.line, "probes.probe", pl.type + " takes no arguments");
+}
+
+} // namespace
+
+SolidProbes SolidProbes::fromCase(const CaseConfig& c, const SolidParticles& particles, Real dx,
+                                  bool skipFluidTypes, const SolidBodies& bodies,
+                                  std::size_t moorings) {
+    SolidProbes probes;
+    probes.bodies_ = bodies;
+    if (probes.bodies_.empty()) probes.bodies_.push_back(SolidBody{"body_1", 0, particles.size()});
+    ProbeContext ctx{c, particles, dx, probes.bodies_, moorings, {}, {}};
+    ctx.lo.resize(probes.bodies_.size());
+    ctx.hi.resize(probes.bodies_.size());
+    for (std::size_t b = 0; b < probes.bodies_.size(); ++b)
+        initialBounds(particles, probes.bodies_[b], ctx.lo[b], ctx.hi[b]);
+    for (const ProbeLine& pl : probeLines(c, kUsage)) {
         const std::string& type = pl.type;
-        const std::string& rest = pl.args.text;
-        const CaseValue& args = pl.args;
         if (skipFluidTypes && !isSolidProbeType(type)) continue;
         SolidProbeSpec p;
-        p.name = name;
-        if (type == "tip_dx" || type == "tip_dy") {
-            const auto xs = c.reals(args, "probes.probe (" + name + ")", kDim);
-            p.kind = type == "tip_dx" ? SolidProbeSpec::Kind::TipDx : SolidProbeSpec::Kind::TipDy;
-            for (int d = 0; d < kDim; ++d)
-                p.point[d] = xs[d];
-            Real dmin = std::numeric_limits<Real>::max();
-            for (const Vec& x0 : particles.initialPosition)
-                dmin = std::min(dmin, (x0 - p.point).norm());
-            if (!(dmin <= dx))
-                CaseConfig::fail(v, "probes.probe",
-                                 "probe '" + name + "': no solid particle within one spacing (" +
-                                     std::to_string(dx) + " m) of the point");
-            for (std::size_t i = 0; i < particles.size(); ++i)
-                if ((particles.initialPosition[i] - p.point).norm() <= dmin + 1e-6 * dx)
-                    p.particles.push_back(static_cast<Index>(i));
-        } else if (type == "surge" || type == "heave" || type == "pitch") {
-            p.kind = type == "surge"   ? SolidProbeSpec::Kind::Surge
-                     : type == "heave" ? SolidProbeSpec::Kind::Heave
-                                       : SolidProbeSpec::Kind::Pitch;
-            const auto xs = c.reals(args, "probes.probe (" + name + ")", 0);
-            if (xs.size() != 0 && xs.size() != static_cast<std::size_t>(kDim))
-                CaseConfig::fail(v, "probes.probe",
-                                 "probe '" + name + "': " + type +
-                                     " takes no argument or a point X Y (picks the body)");
-            if (!xs.empty()) {
-                p.point << xs[0], xs[1];
-                p.body = nearestBody(p.point, false);
-            }
-        } else if (type == "flexure") {
-            p.kind = SolidProbeSpec::Kind::Flexure;
-            const auto xs = c.reals(args, "probes.probe (" + name + ")", 0);
-            if (xs.empty() || xs.size() > 2)
-                CaseConfig::fail(v, "probes.probe",
-                                 "probe '" + name +
-                                     "': flexure takes X [Y] (initial x of the "
-                                     "mid-thickness point; Y picks the body)");
-            p.point << xs[0], xs.size() > 1 ? xs[1] : 0.0;
-            p.body = nearestBody(p.point, xs.size() == 1);
-            const SolidBody& body = probes.bodies_[p.body];
-            const Vec mid(p.point[0], 0.5 * (lo[p.body][kUp] + hi[p.body][kUp]));
-            Real dmin = std::numeric_limits<Real>::max();
-            for (std::size_t i = body.begin; i < body.end; ++i)
-                dmin = std::min(dmin, (particles.initialPosition[i] - mid).norm());
-            if (!(dmin <= dx))
-                CaseConfig::fail(v, "probes.probe",
-                                 "probe '" + name + "': x = " + std::to_string(p.point[0]) +
-                                     " is not within one spacing of " + body.name +
-                                     " (initial x from " + std::to_string(lo[p.body][0]) + " to " +
-                                     std::to_string(hi[p.body][0]) + ")");
-            for (std::size_t i = body.begin; i < body.end; ++i)
-                if ((particles.initialPosition[i] - mid).norm() <= dmin + 1e-6 * dx)
-                    p.particles.push_back(static_cast<Index>(i));
-        } else if (type == "mooring_tension") {
-            p.kind = SolidProbeSpec::Kind::Tension;
-            const auto xs = c.reals(args, "probes.probe (" + name + ")", 1);
-            const Real k = xs[0];
-            if (!(k >= 1.0 && k <= static_cast<Real>(moorings) && k == std::floor(k)))
-                CaseConfig::fail(v, "probes.probe",
-                                 "probe '" + name +
-                                     "': mooring_tension takes the line's number, "
-                                     "1 to " +
-                                     std::to_string(moorings) + " (mooring.line in case order)");
-            p.line = static_cast<std::size_t>(k) - 1;
-        } else if (type == "von_mises_max" || type == "energy") {
-            p.kind =
-                type == "energy" ? SolidProbeSpec::Kind::Energy : SolidProbeSpec::Kind::VonMisesMax;
-            std::istringstream extra(rest);
-            std::string tok;
-            if (extra >> tok) CaseConfig::fail(v, "probes.probe", type + " takes no arguments");
-        } else if (type == "pressure" || type == "front" || type == "max_speed" ||
-                   type == "elevation") {
-            CaseConfig::fail(v, "probes.probe",
-                             "'" + type + "' is a fluid probe; a solid case has " + usage);
-        } else {
-            CaseConfig::fail(v, "probes.probe", "unknown probe type '" + type + "'; " + usage);
-        }
+        p.name = pl.name;
+        if (type == "tip_dx" || type == "tip_dy")
+            parseTip(ctx, pl, p);
+        else if (type == "surge" || type == "heave" || type == "pitch")
+            parseBodyMotion(ctx, pl, p);
+        else if (type == "flexure")
+            parseFlexure(ctx, pl, p);
+        else if (type == "mooring_tension")
+            parseTension(ctx, pl, p);
+        else if (type == "von_mises_max" || type == "energy")
+            parseWholeSolid(pl, p);
+        else if (type == "pressure" || type == "front" || type == "max_speed" ||
+                 type == "elevation")
+            CaseConfig::fail(pl.line, "probes.probe",
+                             "'" + type + "' is a fluid probe; a solid case has " + kUsage);
+        else
+            CaseConfig::fail(pl.line, "probes.probe",
+                             "unknown probe type '" + type + "'; " + kUsage);
         probes.specs_.push_back(std::move(p));
     }
     return probes;
