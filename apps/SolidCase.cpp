@@ -184,38 +184,41 @@ void rejectKeysOfOtherMode(const CaseConfig& c, bool solid) {
                                 " mode (case.mode = " + (solid ? "solid" : "fluid") + ")");
 }
 
-SolidSetup buildSolidCase(const CaseConfig& c) {
-    SolidSetup s;
-    s.material = readMaterial(c);
-    s.params = readParameters(c);
-    s.dx = c.has("solid.dx") ? c.requiredReal("solid.dx", 1e-9, 1e3, "a positive spacing in metres")
-                             : c.requiredReal("case.dx", 1e-9, 1e3, "a positive spacing in metres");
+namespace {
 
+/// solid.plate rectangles, checked: not overlapping an earlier one, not too many sites.
+std::vector<floe::Box> readPlates(const CaseConfig& c, Real dx) {
     const auto& plates = c.all("solid.plate");
     if (plates.empty()) c.fail("solid.plate", "a solid case needs at least one plate x0 y0 x1 y1");
-    std::vector<floe::Box>& boxes = s.plates;
+    std::vector<floe::Box> boxes;
     for (const CaseValue& v : plates) {
         const floe::Box b = readBox(c, v, "solid.plate");
         for (const floe::Box& other : boxes)
             if (overlaps(b, other)) CaseConfig::fail(v, "solid.plate", "overlaps an earlier plate");
         boxes.push_back(b);
-        const double sites = latticeSites(b.lo, b.hi, s.dx);
+        const double sites = latticeSites(b.lo, b.hi, dx);
         if (!(sites <= kMaxLatticeSites)) {
             std::ostringstream m;
-            m << (c.has("solid.dx") ? "solid.dx" : "case.dx") << " = " << s.dx << " m gives about "
+            m << (c.has("solid.dx") ? "solid.dx" : "case.dx") << " = " << dx << " m gives about "
               << sites << " particle sites in this plate; at most " << kMaxLatticeSites
               << " are allowed";
             CaseConfig::fail(v, "solid.plate", m.str());
         }
     }
-    // Touching plates are one body (union by the first plate of each group).
-    const Real reach = 2.0 * s.params.kappa * s.dx;
+    return boxes;
+}
+
+/// For each plate, the first plate of the group of plates touching it (one body each); plates
+/// apart by less than the kernel's reach `reach` without touching are an error.
+std::vector<std::size_t>
+groupTouchingPlates(const CaseConfig& c, const std::vector<floe::Box>& boxes, Real dx, Real reach) {
+    const auto& plates = c.all("solid.plate");
     std::vector<std::size_t> group(boxes.size());
     for (std::size_t k = 0; k < boxes.size(); ++k) {
         group[k] = k;
         for (std::size_t j = 0; j < k; ++j) {
             const Real gap = boxGap(boxes[j], boxes[k]);
-            if (gap < 0.5 * s.dx) {
+            if (gap < 0.5 * dx) {
                 const std::size_t from = group[k], to = group[j];
                 for (std::size_t& g : group)
                     if (g == from) g = to;
@@ -229,6 +232,13 @@ SolidSetup buildSolidCase(const CaseConfig& c) {
             }
         }
     }
+    return group;
+}
+
+/// The particles of every body, a body's plates one after another (s.particles, s.bodies).
+void buildBodies(const CaseConfig& c, const std::vector<std::size_t>& group, SolidSetup& s) {
+    const auto& plates = c.all("solid.plate");
+    const std::vector<floe::Box>& boxes = s.plates;
     SolidParticles& all = s.particles;
     for (std::size_t root = 0; root < boxes.size(); ++root) {
         if (group[root] != root) continue;
@@ -257,15 +267,21 @@ SolidSetup buildSolidCase(const CaseConfig& c) {
         body.end = all.size();
         s.bodies.push_back(body);
     }
+}
+
+void applyClamps(const CaseConfig& c, SolidSetup& s) {
     for (const CaseValue& v : c.all("solid.clamp")) {
         const floe::Box b = readBox(c, v, "solid.clamp");
         try {
-            s.clamped += PlateBuilder::clamp(all, b);
+            s.clamped += PlateBuilder::clamp(s.particles, b);
         } catch (const InputError&) {
             CaseConfig::fail(v, "solid.clamp", "the region holds no solid particle");
         }
     }
+}
 
+/// [initial]: none, or Gray's first-mode velocity of a cantilever (gray_cantilever).
+void applyInitialProfile(const CaseConfig& c, SolidSetup& s) {
     const std::string profile = c.text("initial.profile", "none");
     if (profile == "gray_cantilever") {
         GrayCantilever g;
@@ -277,6 +293,7 @@ SolidSetup buildSolidCase(const CaseConfig& c) {
             c.fail("initial.length", "missing: the free length L [m] (gray_cantilever)");
         g.length = c.requiredReal("initial.length", 1e-9, 1e6, "a positive length in metres");
         const Real cs = s.material.bulkSoundSpeed();
+        SolidParticles& all = s.particles;
         for (std::size_t i = 0; i < all.size(); ++i)
             all.velocity[i][kUp] = grayCantileverVelocity(all.position[i][0] - g.clampX, g.length,
                                                           GrayCantilever::kL, g.vf, cs);
@@ -287,6 +304,22 @@ SolidSetup buildSolidCase(const CaseConfig& c) {
     } else {
         c.fail("initial.profile", "unknown profile; allowed: none gray_cantilever");
     }
+}
+
+} // namespace
+
+SolidSetup buildSolidCase(const CaseConfig& c) {
+    SolidSetup s;
+    s.material = readMaterial(c);
+    s.params = readParameters(c);
+    s.dx = c.has("solid.dx") ? c.requiredReal("solid.dx", 1e-9, 1e3, "a positive spacing in metres")
+                             : c.requiredReal("case.dx", 1e-9, 1e3, "a positive spacing in metres");
+    s.plates = readPlates(c, s.dx);
+    // Touching plates are one body; a gap narrower than the kernel's reach would bond two.
+    const Real reach = 2.0 * s.params.kappa * s.dx;
+    buildBodies(c, groupTouchingPlates(c, s.plates, s.dx, reach), s);
+    applyClamps(c, s);
+    applyInitialProfile(c, s);
     return s;
 }
 
