@@ -226,7 +226,7 @@ FluidParameters readFluidParameters(const CaseConfig& c) {
     p.delta = c.real("fluid.delta", 0.1, 0.0, 1.0, "a coefficient in [0, 1]");
     p.alpha = c.real("fluid.alpha", 0.02, 0.0, 1.0, "a coefficient in [0, 1]");
     p.xsph = c.real("fluid.xsph", 0.0, 0.0, 1.0, "a coefficient in [0, 1]");
-    p.cfl = c.real("fluid.cfl", 0.2, 1e-6, 1.0, "a factor in (0, 1]");
+    p.cfl = c.real("fluid.cfl", 0.2, 1e-6, 2.0, "a factor in (0, 2]");
     p.reorderInterval = c.integer("fluid.reorder_interval", 25, 0, 1000000);
     return p;
 }

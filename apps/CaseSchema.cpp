@@ -23,7 +23,7 @@ const std::vector<KeySpec>& caseSchema() {
         {"fluid.delta", false, "delta-SPH diffusion coefficient (default 0.1; Z19 uses 0.01)"},
         {"fluid.alpha", false, "artificial viscosity alpha (default 0.02)"},
         {"fluid.xsph", false, "XSPH epsilon in [0, 1] (default 0)"},
-        {"fluid.cfl", false, "time-step factor C_f of Z19 (21) in (0, 1] (default 0.2)"},
+        {"fluid.cfl", false, "time-step factor C_f of Z19 (21) in (0, 2] (default 0.2)"},
         {"fluid.hydrostatic", false,
          "start blocks in hydrostatic equilibrium: true|false (default true)"},
         {"fluid.reorder_interval", false,

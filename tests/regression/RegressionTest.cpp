@@ -72,6 +72,36 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 
 } // namespace
 
+TEST(Regression, DamBreakFrontDoesNotDependOnTheFluidStepFactorBelowItsLimit) {
+    // dx = a/20: the front at every probe time with C_f = 0.6 (three times Z19's 0.2, 0.4 of
+    // the limit 1.4-1.6) within 0.5 % of the run at 0.2 (measured 0.18 %; at 1.0, 1.2 %).
+    const floe::test::TempDir tmp("regression_dam_break_cfl");
+    const std::string dx = "--case.dx=" + std::to_string(0.05715 / 20);
+    const Series a = readCsv(runCase(tmp, "dam_break", dx, "cfl_0.2") / "probes.csv");
+    const Series b = readCsv(runCase(tmp, "dam_break", dx + " --fluid.cfl=0.6", "cfl_0.6") /
+                             "probes.csv");
+    ASSERT_GT(a.rows.size(), 100u);
+    ASSERT_GT(b.rows.size(), 100u);
+    // The probes are sampled at the first step past each probe time, so the two runs' times
+    // differ by up to a step: the C_f = 0.6 front is interpolated to the other run's times.
+    std::vector<double> tb, zb;
+    for (const auto& r : b.rows) {
+        tb.push_back(r[0]);
+        zb.push_back(r[b.column("front_x")]);
+    }
+    const std::size_t c = a.column("front_x");
+    double worst = 0.0;
+    std::size_t compared = 0;
+    for (const auto& r : a.rows) {
+        const double z = interpolate(tb, zb, r[0]);
+        if (!std::isfinite(z) || r[0] < tb.front()) continue;
+        worst = std::max(worst, std::abs(z - r[c]) / r[c]);
+        ++compared;
+    }
+    EXPECT_GT(compared, a.rows.size() - 3);
+    EXPECT_LT(worst, 0.005);
+}
+
 TEST(Regression, HydrostaticTankAtRestAfterTwoSeconds) {
     // dx = 0.02 m (1250 particles): p_bottom within 2 % of ρ0 g d, max speed below 1 % of √(gd).
     const floe::test::TempDir tmp("regression_hydrostatic_tank");
