@@ -139,6 +139,18 @@ CoupledStepReport CoupledStepper::step(Real dt) {
     r.momentumImbalance = (r.loadOnSolid + r.loadOnFluid).norm() * dt;
     const double w3 = omp_get_wtime();
 
+    advanceSolid(t0, dt, r);
+    clock_.advance(dt, r.subSteps);
+    const double w4 = omp_get_wtime();
+    interfaceSeconds_ += (w1 - w0) + (w3 - w2);
+    solidSeconds_ += w4 - w3;
+    return r;
+}
+
+void CoupledStepper::advanceSolid(Real t0, Real dt, CoupledStepReport& r) {
+    // The solid's sub-steps over the fluid step, under the interface load held from its end
+    // (and the external loads, evaluated at each sub-step's start); then the mean velocity
+    // and the relaxed acceleration the dummy layer shows the fluid in the next step.
     const SolidParticles& s = solid_.particles();
     x0_.assign(s.position.begin(), s.position.end());
     v0_.assign(s.velocity.begin(), s.velocity.end());
@@ -169,11 +181,6 @@ CoupledStepReport CoupledStepper::step(Real dt) {
                                (1.0 - relaxation_) * meanAcceleration_[i];
         if (!s.clamped[i]) r.workOnSolid += load_[i].dot(s.position[i] - x0_[i]);
     }
-    clock_.advance(dt, r.subSteps);
-    const double w4 = omp_get_wtime();
-    interfaceSeconds_ += (w1 - w0) + (w3 - w2);
-    solidSeconds_ += w4 - w3;
-    return r;
 }
 
 } // namespace floe

@@ -109,6 +109,8 @@ class CoupledStepper {
     void fillLayer();
     void rebuildLists();
     InterfaceState state(Real dt) const;
+    /// The solid over one fluid step of length dt from t0, in r.subSteps sub-steps.
+    void advanceSolid(Real t0, Real dt, CoupledStepReport& r);
 
     FluidSolver& fluid_;
     SolidSolver& solid_;
