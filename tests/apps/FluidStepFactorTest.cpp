@@ -1,7 +1,8 @@
 /// The fluid's measured stability limit in its step factor C_f (`fluid.cfl`, Δt = C_f h/(c + v),
 /// Z19 (21) uses 0.2; docs/PERFORMANCE.md "Fluid step factor"): the dam break and the still tank
-/// at their regression resolutions run to the end at 1.4 and are stopped by the watchdog at 1.6.
-/// A change to the integrator that moved the limit shows here first.
+/// at their regression resolutions run to the end at 1.2 and are stopped by the watchdog at 1.6
+/// (measured: stable to 1.4, the dam break fails at 1.5 late, at its impact, so 1.2 keeps a margin
+/// for other compilers' rounding). A change to the integrator that moved the limit shows here.
 
 #include "FloesphRunner.hpp"
 #include "TempDir.hpp"
@@ -24,22 +25,22 @@ floe::test::RunResult runAt(const std::string& caseName, const std::string& over
 
 } // namespace
 
-TEST(FluidStepFactor, DamBreakRunsAtOnePointFourAndBlowsUpAtOnePointSix) {
+TEST(FluidStepFactor, DamBreakRunsAtOnePointTwoAndBlowsUpAtOnePointSix) {
     // a/20 (800 particles) to t = 0.5 s, the column's collapse and the front along the floor
     const floe::test::TempDir tmp("fluid_cfl_dam_break");
     const std::string dx = "--case.dx=0.0028575";
-    const auto stable = runAt("dam_break", dx, 1.4, tmp);
+    const auto stable = runAt("dam_break", dx, 1.2, tmp);
     EXPECT_EQ(stable.code, 0) << stable.output;
     const auto unstable = runAt("dam_break", dx, 1.6, tmp);
     EXPECT_EQ(unstable.code, 1) << unstable.output;
     EXPECT_NE(unstable.output.find("density"), std::string::npos) << unstable.output;
 }
 
-TEST(FluidStepFactor, StillTankRunsAtOnePointFourAndBlowsUpAtOnePointSix) {
+TEST(FluidStepFactor, StillTankRunsAtOnePointTwoAndBlowsUpAtOnePointSix) {
     // dx = 0.02 m (1250 particles), 0.5 m deep; at 1.6 the watchdog stops it by t = 0.1 s
     const floe::test::TempDir tmp("fluid_cfl_still_tank");
     const std::string args = "--case.dx=0.02 --case.t_end=0.5";
-    const auto stable = runAt("hydrostatic_tank", args, 1.4, tmp);
+    const auto stable = runAt("hydrostatic_tank", args, 1.2, tmp);
     EXPECT_EQ(stable.code, 0) << stable.output;
     const auto unstable = runAt("hydrostatic_tank", args, 1.6, tmp);
     EXPECT_EQ(unstable.code, 1) << unstable.output;
