@@ -19,6 +19,16 @@ def value(text, section, key):
     return [v for _, _, v in sweep._key_line(text, section, key)]
 
 
+def fake_floesph(folder, logged, tail=""):
+    """(log, path) of a stand-in for floesph that appends `logged` (shell words) to the log."""
+    log = os.path.join(folder, "calls.log")
+    fake = os.path.join(folder, "fake_floesph")
+    with open(fake, "w") as f:
+        f.write(f"#!/bin/sh\necho {logged} >> {log}\n{tail}")
+    os.chmod(fake, 0o755)
+    return log, fake
+
+
 class Variant(unittest.TestCase):
     def test_plate_moorings_and_probe_follow_the_length(self):
         with open(BASE) as f:
@@ -81,11 +91,7 @@ class Reading(unittest.TestCase):
 
     def test_each_run_is_skipped_continued_or_started_by_what_it_left(self):
         with tempfile.TemporaryDirectory() as folder:
-            log = os.path.join(folder, "calls.log")
-            fake = os.path.join(folder, "fake_floesph")
-            with open(fake, "w") as f:
-                f.write(f"#!/bin/sh\necho \"$@\" >> {log}\n")
-            os.chmod(fake, 0o755)
+            log, fake = fake_floesph(folder, '"$@"')
             out = {L: os.path.join(folder, f"L{L}_H0.01", "out") for L in
                    ("0.5", "0.7", "1", "1.5", "2")}
             syn.write_run(out["0.5"], {}, None, status="completed")
@@ -146,11 +152,7 @@ class Reading(unittest.TestCase):
 
     def test_an_interrupted_run_stops_the_sweep(self):
         with tempfile.TemporaryDirectory() as folder:
-            log = os.path.join(folder, "calls.log")
-            fake = os.path.join(folder, "fake_floesph")
-            with open(fake, "w") as f:
-                f.write(f"#!/bin/sh\necho \"$2\" >> {log}\nexit 130\n")
-            os.chmod(fake, 0o755)
+            log, fake = fake_floesph(folder, '"$2"', "exit 130\n")
             rc, _ = quiet(sweep.main, [folder, "--base", BASE, "--lengths", "0.5", "1.5",
                                        "--heights", "0.01", "--floesph", fake])
             self.assertEqual(rc, 130)
