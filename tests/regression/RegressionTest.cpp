@@ -78,8 +78,8 @@ TEST(Regression, DamBreakFrontDoesNotDependOnTheFluidStepFactorBelowItsLimit) {
     const floe::test::TempDir tmp("regression_dam_break_cfl");
     const std::string dx = "--case.dx=" + std::to_string(0.05715 / 20);
     const Series a = readCsv(runCase(tmp, "dam_break", dx, "cfl_0.2") / "probes.csv");
-    const Series b = readCsv(runCase(tmp, "dam_break", dx + " --fluid.cfl=0.6", "cfl_0.6") /
-                             "probes.csv");
+    const Series b =
+        readCsv(runCase(tmp, "dam_break", dx + " --fluid.cfl=0.6", "cfl_0.6") / "probes.csv");
     ASSERT_GT(a.rows.size(), 100u);
     ASSERT_GT(b.rows.size(), 100u);
     // The probes are sampled at the first step past each probe time, so the two runs' times
