@@ -45,3 +45,14 @@ TEST(FluidStepFactor, StillTankRunsAtOnePointTwoAndBlowsUpAtOnePointSix) {
     const auto unstable = runAt("hydrostatic_tank", args, 1.6, tmp);
     EXPECT_EQ(unstable.code, 1) << unstable.output;
 }
+
+TEST(FluidStepFactor, OutOfRangeIsBadInputNamingTheKeyAndTheRange) {
+    const floe::test::TempDir tmp("fluid_cfl_bad");
+    const auto out = tmp.path() / "out";
+    const std::string run = "run " + kCases + "hydrostatic_tank/case.ini --case.dx=0.02 " +
+                            "--no-plots --no-progress --output.dir=" + out.string();
+    floe::test::expectInputError(floe::test::runFloesph(run + " --fluid.cfl=2.5"), out,
+                                 {"command line", "fluid.cfl", "(0, 2]"});
+    floe::test::expectInputError(floe::test::runFloesph(run + " --fluid.cfl=0"), out,
+                                 {"command line", "fluid.cfl", "(0, 2]"});
+}
