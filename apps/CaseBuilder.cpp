@@ -228,6 +228,10 @@ FluidParameters readFluidParameters(const CaseConfig& c) {
     p.xsph = c.real("fluid.xsph", 0.0, 0.0, 1.0, "a coefficient in [0, 1]");
     p.cfl = c.real("fluid.cfl", 0.2, 1e-6, 2.0, "a factor in (0, 2]");
     p.reorderInterval = c.integer("fluid.reorder_interval", 25, 0, 1000000);
+    const std::string pairLoops = c.text("fluid.pair_loops", "full");
+    if (pairLoops != "full" && pairLoops != "half")
+        c.fail("fluid.pair_loops", "unknown value '" + pairLoops + "'; allowed: full half");
+    p.halfPairs = pairLoops == "half";
     return p;
 }
 

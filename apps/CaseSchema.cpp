@@ -28,6 +28,9 @@ const std::vector<KeySpec>& caseSchema() {
          "start blocks in hydrostatic equilibrium: true|false (default true)"},
         {"fluid.reorder_interval", false,
          "steps between re-sorting particles by cell (default 25)"},
+        {"fluid.pair_loops", false,
+         "full (default: each fluid pair evaluated from both sides) or half (once, added to "
+         "both; the sums in another order, so results differ in the last bits)"},
         {"solid.rho0", false, "solid reference density [kg/m^3] (> 0, default 1000)"},
         {"solid.E", false, "Young's modulus [Pa] (> 0; required in solid mode)"},
         {"solid.nu", false, "Poisson ratio in (-1, 0.5) (required in solid mode)"},

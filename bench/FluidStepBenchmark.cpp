@@ -33,7 +33,9 @@ app::FluidSetup damBreak(long n, double kappa) {
 void fluidStep(benchmark::State& state) {
     const long n = state.range(0);
     const double kappa = static_cast<double>(state.range(1)) / 10.0;
+    const bool half = state.range(2) != 0;
     app::FluidSetup setup = damBreak(n, kappa);
+    setup.params.halfPairs = half;
     FluidSolver solver(setup.params, std::move(setup.fluid));
     for (auto& b : setup.boundaries)
         solver.addBoundary(std::move(b));
@@ -54,17 +56,28 @@ void fluidStep(benchmark::State& state) {
     const double storeBytes = 4 * sizeof(Vec) + 4 * sizeof(Real); // x v a ξ, ρ m p Dρ
     const double scratchBytes = 2 * sizeof(Vec) + sizeof(Real) + sizeof(Index); // ∇ρ, v*, ρ½, id
     const double listBytes = pairs * sizeof(Index) + (np + 1) * sizeof(std::size_t);
-    state.counters["bytes_per_particle"] = storeBytes + scratchBytes + listBytes / np;
+    // fluid.pair_loops = half adds the pairs once (ColouredPairs: j > i rows, their offsets, the
+    // grid order) and its scratch (A, b or a, two scalars per particle).
+    const double halfBytes = half ? (0.5 * pairs * sizeof(Index)) / np + sizeof(std::size_t) +
+                                        sizeof(Index) + sizeof(Mat) + sizeof(Vec) + 2 * sizeof(Real)
+                                  : 0.0;
+    state.counters["bytes_per_particle"] = storeBytes + scratchBytes + listBytes / np + halfBytes;
+    state.counters["half_pairs"] = half ? 1.0 : 0.0;
 }
 
 } // namespace
 
-// N ≈ 25 000, 100 000, 400 000 (1×, 4×, 16×) at h = 1.3 dx, and 100 000 at h = 1.5 dx.
+// N ≈ 25 000, 100 000, 400 000 (1×, 4×, 16×) at h = 1.3 dx, and 100 000 at h = 1.5 dx; the
+// last argument 0 = each pair from both sides (the default), 1 = fluid.pair_loops = half.
 BENCHMARK(fluidStep)
-    ->Args({25000, 13})
-    ->Args({100000, 13})
-    ->Args({400000, 13})
-    ->Args({100000, 15})
+    ->Args({25000, 13, 0})
+    ->Args({25000, 13, 1})
+    ->Args({100000, 13, 0})
+    ->Args({100000, 13, 1})
+    ->Args({400000, 13, 0})
+    ->Args({400000, 13, 1})
+    ->Args({100000, 15, 0})
+    ->Args({100000, 15, 1})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0)
     ->UseRealTime();

@@ -22,6 +22,10 @@ class CellGrid {
     const Field<Index>& order() const { return order_; }
     /// Linear cell index of every point (valid after build).
     const Field<Index>& cellOf() const { return cellOf_; }
+    /// Cells along each axis; linear index = x + dims_x (y + dims_y z).
+    const IVec& dims() const { return dims_; }
+    /// Start of each cell's range in order() (size cellCount() + 1).
+    const Field<Index>& cellStart() const { return cellStart_; }
 
     /// Call f(j) for every point j of the grid in the 3^d cells around x (a superset of the
     /// points within cellSize of x).

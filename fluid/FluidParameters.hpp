@@ -25,6 +25,9 @@ struct FluidParameters {
     Real densityMinRatio = 0.5; ///< watchdog: ρ/ρ0 must stay in [min, max]
     Real densityMaxRatio = 1.5;
     int reorderInterval = 25; ///< steps between re-sorting the store by cell (memory locality)
+    /// Evaluate each fluid pair once and add it to both particles (ColouredPairs), instead of
+    /// once from each side; the same equations, the sums in another order (`fluid.pair_loops`).
+    bool halfPairs = false;
     /// Fluid particles must stay in this box (watchdog); default: unbounded.
     Vec domainMin = Vec::Constant(-1e30);
     Vec domainMax = Vec::Constant(1e30);

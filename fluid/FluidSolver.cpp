@@ -164,6 +164,7 @@ void FluidSolver::rebuildNeighbours() {
     const Real radius = kernel_.support() * (1.0 + kSkin);
     grid_.build(p_.position, radius);
     fluidList_.buildSelf(p_.position, grid_, radius);
+    if (params_.halfPairs) pairs_.build(grid_, fluidList_);
     builtPosition_.assign(p_.position.begin(), p_.position.end());
     for (auto& b : boundaries_) {
         b.grid.build(b.set->position, radius);
@@ -226,12 +227,20 @@ void FluidSolver::updatePressures() {
 void FluidSolver::densityGradientPass() {
     ScopedTimer timer(timers_.forces);
     // The δ-term is fluid-only, so the density gradient uses fluid neighbours only.
+    if (params_.halfPairs) {
+        pairMatrix_.resize(p_.size());
+        pairVector_.resize(p_.size());
+        renormalisedGradient(p_.position, p_.density, volume_, pairs_, kernel_,
+                             params_.renormMinEigenvalue, pairMatrix_, pairVector_, gradRho_);
+        return;
+    }
     renormalisedGradient(p_.position, p_.density, volume_, fluidList_, kernel_,
                          params_.renormMinEigenvalue, gradRho_);
 }
 
 void FluidSolver::forcePass(std::span<const Vec> extraAcceleration) {
     // Momentum, Z19 (16): −Σ_j m_j [(p_i + p_j)/(ρ_i ρ_j) + Π_ij] ∇_i W_ij + g.
+    if (params_.halfPairs) return forcePassHalf(extraAcceleration);
     ScopedTimer timer(timers_.forces);
     const auto n = static_cast<std::ptrdiff_t>(p_.size());
     const Real h = kernel_.h();
@@ -264,18 +273,7 @@ void FluidSolver::forcePass(std::span<const Vec> extraAcceleration) {
                                                                   0.5 * (rhoI + p_.density[j]));
             acc -= (Fij * factor) * rij;
         }
-        for (const auto& b : boundaries_) {
-            const BoundaryParticles& s = *b.set;
-            const bool sided = s.twoSided();
-            for (Index j : b.fluidToBoundary.of(static_cast<std::size_t>(i))) {
-                const Vec rij = xi - s.position[j];
-                const Real r2 = rij.squaredNorm();
-                if (r2 >= support2) continue;
-                const Real pJ = sidePressure(s, j, rij, sided);
-                // NUMERICS §2: −Σ_j (V_j/ρ_i)(p_i + p_j) ∇_i W_ij; free slip, no viscosity.
-                acc -= (kernel_.dWdrOverR(std::sqrt(r2)) * s.volume[j] * (pI + pJ) * invRhoI) * rij;
-            }
-        }
+        addBoundaryForces(static_cast<std::size_t>(i), xi, pI, invRhoI, acc);
         acc += g;
         if (hasExtra) acc += extraAcceleration[i];
         p_.acceleration[i] = acc;
@@ -285,6 +283,174 @@ void FluidSolver::forcePass(std::span<const Vec> extraAcceleration) {
     maxSpeed_ = std::sqrt(vmax2);
     maxAccel_ = std::sqrt(amax2);
     recordBoundaryForces();
+}
+
+void FluidSolver::addBoundaryForces(std::size_t i, const Vec& xi, Real pI, Real invRhoI,
+                                    Vec& acc) const {
+    const Real support2 = kernel_.support() * kernel_.support();
+    for (const auto& b : boundaries_) {
+        const BoundaryParticles& s = *b.set;
+        const bool sided = s.twoSided();
+        for (Index j : b.fluidToBoundary.of(i)) {
+            const Vec rij = xi - s.position[j];
+            const Real r2 = rij.squaredNorm();
+            if (r2 >= support2) continue;
+            const Real pJ = sidePressure(s, j, rij, sided);
+            // NUMERICS §2: −Σ_j (V_j/ρ_i)(p_i + p_j) ∇_i W_ij; free slip, no viscosity.
+            acc -= (kernel_.dWdrOverR(std::sqrt(r2)) * s.volume[j] * (pI + pJ) * invRhoI) * rij;
+        }
+    }
+}
+
+void FluidSolver::addBoundaryContinuity(std::size_t i, const Vec& xi, const Vec& vi,
+                                        Real& drho) const {
+    const Real support2 = kernel_.support() * kernel_.support();
+    for (const auto& b : boundaries_) {
+        const BoundaryParticles& s = *b.set;
+        for (Index j : b.fluidToBoundary.of(i)) {
+            const Vec rij = xi - s.position[j];
+            const Real r2 = rij.squaredNorm();
+            if (r2 >= support2) continue;
+            // free slip (Z19 §3.4): the dummy's own velocity
+            drho += s.volume[j] * kernel_.dWdrOverR(std::sqrt(r2)) * (vi - s.velocity[j]).dot(rij);
+        }
+    }
+}
+
+void FluidSolver::forcePassHalf(std::span<const Vec> extraAcceleration) {
+    // forcePass with each pair once: the pressure term of j is V_i (p_i + p_j)/ρ_j ∇_j W_ji
+    // and ∇_j W_ji = −∇_i W_ij; Π_ij = Π_ji.
+    ScopedTimer timer(timers_.forces);
+    const std::size_t n = p_.size();
+    const auto ns = static_cast<std::ptrdiff_t>(n);
+    const Real h = kernel_.h();
+    const Real c0 = eos_.c0();
+    const Real alpha = params_.alpha;
+    const Vec g = params_.gravity;
+    const bool hasExtra = !extraAcceleration.empty();
+    const Real support2 = kernel_.support() * kernel_.support();
+    pairVector_.resize(n);
+    pairScalar_.resize(n);
+    Field<Vec>& acc = pairVector_;
+    Field<Real>& invRho = pairScalar_;
+    Real vmax2 = 0.0, amax2 = 0.0;
+#pragma omp parallel reduction(max : vmax2, amax2)
+    {
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t i = 0; i < ns; ++i) {
+            acc[i].setZero();
+            invRho[i] = 1.0 / p_.density[i];
+        }
+        pairs_.forEachRow([&](std::size_t i, std::span<const Index> later) {
+            const Vec xi = p_.position[i];
+            const Vec vi = viscousVelocity_[i];
+            const Real pI = p_.pressure[i], rhoI = p_.density[i], Vi = volume_[i];
+            const Real invRhoI = invRho[i], mI = p_.mass[i];
+            Vec accI = Vec::Zero();
+            for (Index jj : later) {
+                const auto j = static_cast<std::size_t>(jj);
+                const Vec rij = xi - p_.position[j];
+                const Real r2 = rij.squaredNorm();
+                if (r2 >= support2) continue;
+                const Real Fij = kernel_.dWdrOverR(std::sqrt(r2));
+                const Real pSum = pI + p_.pressure[j];
+                Real fi = volume_[j] * pSum * invRhoI;
+                Real fj = Vi * pSum * invRho[j];
+                const Real vr = (vi - viscousVelocity_[j]).dot(rij);
+                if (vr < 0.0) {
+                    const Real pi = fluid::artificialViscosity(vr, r2, h, alpha, c0,
+                                                               0.5 * (rhoI + p_.density[j]));
+                    fi += p_.mass[j] * pi;
+                    fj += mI * pi;
+                }
+                accI -= (Fij * fi) * rij;
+                acc[j] += (Fij * fj) * rij;
+            }
+            acc[i] += accI;
+        });
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t i = 0; i < ns; ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            Vec a = acc[k];
+            addBoundaryForces(k, p_.position[k], p_.pressure[k], invRho[k], a);
+            a += g;
+            if (hasExtra) a += extraAcceleration[k];
+            p_.acceleration[k] = a;
+            vmax2 = std::max(vmax2, p_.velocity[k].squaredNorm());
+            amax2 = std::max(amax2, a.squaredNorm());
+        }
+    }
+    maxSpeed_ = std::sqrt(vmax2);
+    maxAccel_ = std::sqrt(amax2);
+    recordBoundaryForces();
+}
+
+void FluidSolver::continuityPassHalf() {
+    // continuityPass with each pair once: v_ij·∇_j W_ji = v_ji·∇_i W_ij, ψ_ji = ψ_ij (both of
+    // its terms are symmetric) while ∇_j W_ji = −∇_i W_ij, and W_ji v_ij = −W_ij v_ji.
+    ScopedTimer timer(timers_.forces);
+    const std::size_t n = p_.size();
+    const auto ns = static_cast<std::ptrdiff_t>(n);
+    const Real h = kernel_.h();
+    const Real deltaHc = params_.delta * h * eos_.c0();
+    const Real xsph = params_.xsph;
+    const Real support2 = kernel_.support() * kernel_.support();
+    pairScalar_.resize(n);
+    pairScalar2_.resize(n);
+    pairVector_.resize(n);
+    Field<Real>& drho = pairScalar_;
+    Field<Real>& diffusion = pairScalar2_;
+    Field<Vec>& dv = pairVector_;
+#pragma omp parallel
+    {
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t i = 0; i < ns; ++i) {
+            drho[i] = 0.0;
+            diffusion[i] = 0.0;
+            dv[i].setZero();
+        }
+        pairs_.forEachRow([&](std::size_t i, std::span<const Index> later) {
+            const Vec xi = p_.position[i];
+            const Vec vi = p_.velocity[i];
+            const Real rhoI = p_.density[i], Vi = volume_[i];
+            const Vec gI = gradRho_[i];
+            Real drhoI = 0.0, diffusionI = 0.0;
+            Vec dvI = Vec::Zero();
+            for (Index jj : later) {
+                const auto j = static_cast<std::size_t>(jj);
+                const Vec rij = xi - p_.position[j];
+                const Real r2 = rij.squaredNorm();
+                if (r2 >= support2) continue;
+                const Real r = std::sqrt(r2);
+                const Vec gradW = kernel_.dWdrOverR(r) * rij;
+                const Vec vji = p_.velocity[j] - vi;
+                const Real vg = vji.dot(gradW);
+                const Real pg =
+                    fluid::deltaDiffusion(rhoI, p_.density[j], rij, r2, h, gI, gradRho_[j])
+                        .dot(gradW);
+                drhoI -= volume_[j] * vg;
+                drho[j] -= Vi * vg;
+                diffusionI += volume_[j] * pg;
+                diffusion[j] -= Vi * pg;
+                if (xsph != 0.0) {
+                    const Vec wv = kernel_.W(r) * vji;
+                    dvI += volume_[j] * wv;
+                    dv[j] -= Vi * wv;
+                }
+            }
+            drho[i] += drhoI;
+            diffusion[i] += diffusionI;
+            dv[i] += dvI;
+        });
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t i = 0; i < ns; ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            Real d = drho[k];
+            addBoundaryContinuity(k, p_.position[k], p_.velocity[k], d);
+            p_.densityRate[k] = p_.density[k] * d + deltaHc * diffusion[k];
+            p_.xsphVelocity[k] = xsph * dv[k];
+        }
+    }
 }
 
 void FluidSolver::recordBoundaryForces() {
@@ -318,6 +484,7 @@ void FluidSolver::recordBoundaryForces() {
 void FluidSolver::continuityPass() {
     // Continuity with the δ-term, Z19 (12): ρ_i Σ_j V_j v_ij·∇_i W_ij (fluid and dummies) plus
     // δ h c_f Σ_{j∈fluid} ψ_ij·∇_i W_ij V_j; and the XSPH correction Z19 (18).
+    if (params_.halfPairs) return continuityPassHalf();
     ScopedTimer timer(timers_.forces);
     const auto n = static_cast<std::ptrdiff_t>(p_.size());
     const Real h = kernel_.h();
@@ -347,17 +514,7 @@ void FluidSolver::continuityPass() {
                 Vj * fluid::deltaDiffusion(rhoI, rhoJ, rij, r2, h, gI, gradRho_[j]).dot(gradW);
             if (xsph != 0.0) dv += (Vj * kernel_.W(r)) * vji;
         }
-        for (const auto& b : boundaries_) {
-            const BoundaryParticles& s = *b.set;
-            for (Index j : b.fluidToBoundary.of(static_cast<std::size_t>(i))) {
-                const Vec rij = xi - s.position[j];
-                const Real r2 = rij.squaredNorm();
-                if (r2 >= support2) continue;
-                // free slip (Z19 §3.4): the dummy's own velocity
-                drho +=
-                    s.volume[j] * kernel_.dWdrOverR(std::sqrt(r2)) * (vi - s.velocity[j]).dot(rij);
-            }
-        }
+        addBoundaryContinuity(static_cast<std::size_t>(i), xi, vi, drho);
         p_.densityRate[i] = rhoI * drho + deltaHc * diffusion;
         p_.xsphVelocity[i] = xsph * dv;
     }

@@ -6,6 +6,7 @@
 /// position Verlet for (x, v) and velocity-Verlet for the acoustic pair (ρ, v). See step().
 
 #include "core/CellGrid.hpp"
+#include "core/ColouredPairs.hpp"
 #include "core/Kernel.hpp"
 #include "core/NeighbourList.hpp"
 #include "core/Types.hpp"
@@ -124,6 +125,13 @@ class FluidSolver {
     void forcePass(std::span<const Vec> extraAcceleration);
     void densityGradientPass();
     void continuityPass();
+    // The same passes with each fluid pair once (FluidParameters::halfPairs).
+    void forcePassHalf(std::span<const Vec> extraAcceleration);
+    void continuityPassHalf();
+    /// The boundary sets' terms of particle i's momentum and continuity sums, added to `acc`
+    /// and `drho` in list order (shared by both forms of the passes).
+    void addBoundaryForces(std::size_t i, const Vec& xi, Real pI, Real invRhoI, Vec& acc) const;
+    void addBoundaryContinuity(std::size_t i, const Vec& xi, const Vec& vi, Real& drho) const;
     void recordBoundaryForces();
     void moveBoundaries(Real t);
     void reorderByCell();
@@ -139,6 +147,7 @@ class FluidSolver {
 
     CellGrid grid_;
     NeighbourList fluidList_;
+    ColouredPairs pairs_; ///< fluidList_'s pairs once each, with halfPairs
     std::vector<BoundaryLink> boundaries_;
 
     Field<Index> id_;
@@ -148,6 +157,10 @@ class FluidSolver {
     Field<Real> halfDensity_;
     Field<Real> volume_; ///< m/ρ, refreshed whenever ρ changes before a pass
     Field<Real> reorderScalar_;
+    // scratch of the half-pair passes (sized on first use)
+    Field<Mat> pairMatrix_;
+    Field<Vec> pairVector_;
+    Field<Real> pairScalar_, pairScalar2_;
     Field<Vec> reorderVector_;
     Field<Index> reorderIndex_;
 

@@ -8,6 +8,24 @@
 
 namespace floe {
 
+namespace {
+/// L_i b_i, or b_i where A_i is too far from invertible.
+inline Vec renormalise(const Mat& A, const Vec& b, Real minEigenvalue) {
+    // A is symmetric by construction; its smallest eigenvalue decides whether to renormalise.
+    Real lambdaMin;
+    if constexpr (kDim == 2) {
+        const Real tr = A(0, 0) + A(1, 1);
+        const Real det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
+        lambdaMin = 0.5 * tr - std::sqrt(std::max(0.25 * tr * tr - det, 0.0));
+    } else {
+        Eigen::SelfAdjointEigenSolver<Mat> es;
+        es.computeDirect(A, Eigen::EigenvaluesOnly);
+        lambdaMin = es.eigenvalues()[0];
+    }
+    return lambdaMin >= minEigenvalue ? Vec(A.inverse() * b) : b;
+}
+} // namespace
+
 void renormalisedGradient(std::span<const Vec> position, std::span<const Real> f,
                           std::span<const Real> volume, const NeighbourList& list,
                           const WendlandC2& kernel, Real minEigenvalue, std::span<Vec> gradient) {
@@ -28,18 +46,49 @@ void renormalisedGradient(std::span<const Vec> position, std::span<const Real> f
             A.noalias() -= (Vj * Fij) * (rij * rij.transpose()); // ∇_i W ⊗ r_ji = −F r_ij r_ijᵀ
             b += ((f[j] - fi) * Vj * Fij) * rij;
         }
-        // A is symmetric by construction; its smallest eigenvalue decides whether to renormalise.
-        Real lambdaMin;
-        if constexpr (kDim == 2) {
-            const Real tr = A(0, 0) + A(1, 1);
-            const Real det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
-            lambdaMin = 0.5 * tr - std::sqrt(std::max(0.25 * tr * tr - det, 0.0));
-        } else {
-            Eigen::SelfAdjointEigenSolver<Mat> es;
-            es.computeDirect(A, Eigen::EigenvaluesOnly);
-            lambdaMin = es.eigenvalues()[0];
+        gradient[i] = renormalise(A, b, minEigenvalue);
+    }
+}
+
+void renormalisedGradient(std::span<const Vec> position, std::span<const Real> f,
+                          std::span<const Real> volume, const ColouredPairs& pairs,
+                          const WendlandC2& kernel, Real minEigenvalue, std::span<Mat> matrix,
+                          std::span<Vec> rhs, std::span<Vec> gradient) {
+    const auto n = static_cast<std::ptrdiff_t>(position.size());
+    const Real support2 = kernel.support() * kernel.support();
+#pragma omp parallel
+    {
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            matrix[i].setZero();
+            rhs[i].setZero();
         }
-        gradient[i] = lambdaMin >= minEigenvalue ? Vec(A.inverse() * b) : b;
+        // Pair (i, j): r r^T is the same from both sides, and (f_j − f_i) r_ij = (f_i − f_j) r_ji;
+        // i's terms are summed in registers and added once, j's go straight to its entry.
+        pairs.forEachRow([&](std::size_t i, std::span<const Index> later) {
+            const Vec xi = position[i];
+            const Real fi = f[i], Vi = volume[i];
+            Mat A = Mat::Zero();
+            Vec b = Vec::Zero();
+            for (Index jj : later) {
+                const auto j = static_cast<std::size_t>(jj);
+                const Vec rij = xi - position[j];
+                const Real r2 = rij.squaredNorm();
+                if (r2 >= support2) continue;
+                const Real Fij = kernel.dWdrOverR(std::sqrt(r2));
+                const Mat rr = rij * rij.transpose();
+                A.noalias() -= (volume[j] * Fij) * rr;
+                matrix[j].noalias() -= (Vi * Fij) * rr;
+                const Vec df = ((f[j] - fi) * Fij) * rij;
+                b += volume[j] * df;
+                rhs[j] += Vi * df;
+            }
+            matrix[i] += A;
+            rhs[i] += b;
+        });
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i)
+            gradient[i] = renormalise(matrix[i], rhs[i], minEigenvalue);
     }
 }
 

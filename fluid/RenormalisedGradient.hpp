@@ -5,6 +5,7 @@
 ///   A_i^{αβ} = Σ_j V_j ∂_α W_ij (r_j − r_i)^β.
 /// Exact for linear fields wherever L_i is applied.
 
+#include "core/ColouredPairs.hpp"
 #include "core/Kernel.hpp"
 #include "core/NeighbourList.hpp"
 #include "core/Types.hpp"
@@ -18,5 +19,14 @@ namespace floe {
 void renormalisedGradient(std::span<const Vec> position, std::span<const Real> f,
                           std::span<const Real> volume, const NeighbourList& list,
                           const WendlandC2& kernel, Real minEigenvalue, std::span<Vec> gradient);
+
+/// The same gradient with each pair evaluated once and added to both points (`pairs` of the
+/// same list); `matrix` and `rhs` are scratch of one entry per point. The sums come in the
+/// schedule's order, so the result differs from the above in the last bits only; it is the
+/// same for any thread count.
+void renormalisedGradient(std::span<const Vec> position, std::span<const Real> f,
+                          std::span<const Real> volume, const ColouredPairs& pairs,
+                          const WendlandC2& kernel, Real minEigenvalue, std::span<Mat> matrix,
+                          std::span<Vec> rhs, std::span<Vec> gradient);
 
 } // namespace floe

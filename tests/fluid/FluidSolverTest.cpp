@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 #include <numbers>
 
@@ -151,4 +153,84 @@ TEST(FluidSolver, TwoSidedBoundaryForceIsTheExactReaction) {
         else
             EXPECT_LT(b.pressure[j], b.backPressure[j]) << j;
     }
+}
+
+namespace {
+// A jittered patch in a box of wall particles, every rate term active (pressure, viscosity,
+// δ-term, XSPH, walls).
+FluidSolver boxedPatch(bool halfPairs, Real dx = 0.01) {
+    FluidParticles p = patch(14, dx);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.position[i][0] += 0.13 * dx * std::sin(17.0 * static_cast<Real>(i));
+        p.position[i][kUp] += 0.11 * dx * std::cos(11.0 * static_cast<Real>(i));
+        p.density[i] = 1000.0 * (1.0 + 0.004 * std::sin(5.0 * static_cast<Real>(i)));
+    }
+    FluidParameters fp = params(dx);
+    fp.gravity[kUp] = -9.81;
+    fp.halfPairs = halfPairs;
+    FluidSolver s(fp, std::move(p));
+    BoundaryParticles wall;
+    wall.name = "floor";
+    for (int k = -3; k < 17; ++k)
+        for (int layer = 1; layer <= 3; ++layer) {
+            Vec x = Vec::Zero();
+            x[0] = (k + 0.5) * dx;
+            x[kUp] = (0.5 - layer) * dx;
+            wall.add(x, std::pow(dx, kDim));
+        }
+    s.addBoundary(std::move(wall));
+    return s;
+}
+} // namespace
+
+TEST(FluidSolverHalfPairs, RatesEqualThoseOfTheFullLoopsToRoundOff) {
+    FluidSolver full = boxedPatch(false), half = boxedPatch(true);
+    full.initialise();
+    half.initialise();
+    for (int k = 0; k < 20; ++k) {
+        const Real dt = 0.5 * full.stableTimeStep();
+        full.step(dt);
+        half.step(dt);
+    }
+    const FluidParticles &a = full.particles(), &b = half.particles();
+    ASSERT_EQ(a.size(), b.size());
+    Real accScale = 0.0, rateScale = 0.0, xsphScale = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        accScale = std::max(accScale, a.acceleration[i].norm());
+        rateScale = std::max(rateScale, std::abs(a.densityRate[i]));
+        xsphScale = std::max(xsphScale, a.xsphVelocity[i].norm());
+    }
+    ASSERT_GT(accScale, 1.0);
+    ASSERT_GT(rateScale, 0.0);
+    ASSERT_GT(xsphScale, 0.0);
+    bool anyDifferent = false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        // Same particles, same order: only the summation order of each sum differs.
+        EXPECT_LT((a.acceleration[i] - b.acceleration[i]).norm(), 1e-11 * accScale) << i;
+        EXPECT_LT(std::abs(a.densityRate[i] - b.densityRate[i]), 1e-10 * rateScale) << i;
+        EXPECT_LT((a.xsphVelocity[i] - b.xsphVelocity[i]).norm(), 1e-11 * xsphScale) << i;
+        EXPECT_LT((a.position[i] - b.position[i]).norm(), 1e-13) << i;
+        anyDifferent = anyDifferent || a.acceleration[i] != b.acceleration[i];
+    }
+    EXPECT_TRUE(anyDifferent) << "the half loops did not run";
+}
+
+TEST(FluidSolverHalfPairs, ConservesMomentumAndIsTheSameForAnyThreadCount) {
+    auto run = [](int threads) {
+        const int before = omp_get_max_threads();
+        omp_set_num_threads(threads);
+        FluidParameters fp = params(0.01);
+        fp.halfPairs = true;
+        FluidSolver h(fp, patch(14, 0.01));
+        h.initialise();
+        const Vec m0 = fluidMomentum(h);
+        for (int k = 0; k < 30; ++k)
+            h.step(0.5 * h.stableTimeStep());
+        EXPECT_LT((fluidMomentum(h) - m0).norm(), 1e-12 * 1000.0 * 0.0196 * 0.05);
+        omp_set_num_threads(before);
+        return h.particles().position;
+    };
+    const auto one = run(1);
+    EXPECT_EQ(run(2), one);
+    EXPECT_EQ(run(3), one);
 }

@@ -1,0 +1,48 @@
+#include "core/ColouredPairs.hpp"
+
+#include <stdexcept>
+
+namespace floe {
+
+void ColouredPairs::build(const CellGrid& grid, const NeighbourList& self) {
+    const std::size_t n = self.size();
+    if (grid.order().size() != n)
+        throw std::invalid_argument("ColouredPairs: the grid and the list are of other sets");
+    order_.assign(grid.order().begin(), grid.order().end());
+    cellStart_.assign(grid.cellStart().begin(), grid.cellStart().end());
+    // Each row's later neighbours, in the row's order.
+    laterStart_.resize(n + 1);
+    laterStart_[0] = 0;
+    later_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+        for (Index j : self.of(i))
+            if (static_cast<std::size_t>(j) > i) later_.push_back(j);
+        laterStart_[i + 1] = later_.size();
+    }
+    // Non-empty cells by colour (counting sort, increasing cell index within a colour).
+    const IVec dims = grid.dims();
+    const std::size_t cellCount = grid.cellCount();
+    auto colourOf = [&](std::size_t cell) {
+        int colour = 0, weight = 1;
+        std::size_t rest = cell;
+        for (int d = 0; d < kDim; ++d) {
+            const auto extent = static_cast<std::size_t>(dims[d]);
+            colour += weight * static_cast<int>((rest % extent) % 3);
+            rest /= extent;
+            weight *= 3;
+        }
+        return colour;
+    };
+    colourStart_.assign(kColours + 1, 0);
+    for (std::size_t c = 0; c < cellCount; ++c)
+        if (cellStart_[c + 1] > cellStart_[c]) ++colourStart_[colourOf(c) + 1];
+    for (int k = 0; k < kColours; ++k)
+        colourStart_[k + 1] += colourStart_[k];
+    cells_.resize(static_cast<std::size_t>(colourStart_[kColours]));
+    cursor_.assign(colourStart_.begin(), colourStart_.end() - 1);
+    for (std::size_t c = 0; c < cellCount; ++c)
+        if (cellStart_[c + 1] > cellStart_[c])
+            cells_[cursor_[colourOf(c)]++] = static_cast<Index>(c);
+}
+
+} // namespace floe
