@@ -246,8 +246,6 @@ void FluidSolver::forcePass(std::span<const Vec> extraAcceleration) {
     const Real h = kernel_.h();
     const Real c0 = eos_.c0();
     const Real alpha = params_.alpha;
-    const Vec g = params_.gravity;
-    const bool hasExtra = !extraAcceleration.empty();
     const Real support2 = kernel_.support() * kernel_.support();
     Real vmax2 = 0.0, amax2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : vmax2, amax2)
@@ -273,16 +271,23 @@ void FluidSolver::forcePass(std::span<const Vec> extraAcceleration) {
                                                                   0.5 * (rhoI + p_.density[j]));
             acc -= (Fij * factor) * rij;
         }
-        addBoundaryForces(static_cast<std::size_t>(i), xi, pI, invRhoI, acc);
-        acc += g;
-        if (hasExtra) acc += extraAcceleration[i];
-        p_.acceleration[i] = acc;
+        acc =
+            completeAcceleration(static_cast<std::size_t>(i), acc, pI, invRhoI, extraAcceleration);
         vmax2 = std::max(vmax2, p_.velocity[i].squaredNorm());
         amax2 = std::max(amax2, acc.squaredNorm());
     }
     maxSpeed_ = std::sqrt(vmax2);
     maxAccel_ = std::sqrt(amax2);
     recordBoundaryForces();
+}
+
+Vec FluidSolver::completeAcceleration(std::size_t i, Vec acc, Real pI, Real invRhoI,
+                                      std::span<const Vec> extraAcceleration) {
+    addBoundaryForces(i, p_.position[i], pI, invRhoI, acc);
+    acc += params_.gravity;
+    if (!extraAcceleration.empty()) acc += extraAcceleration[i];
+    p_.acceleration[i] = acc;
+    return acc;
 }
 
 void FluidSolver::addBoundaryForces(std::size_t i, const Vec& xi, Real pI, Real invRhoI,
@@ -326,8 +331,6 @@ void FluidSolver::forcePassHalf(std::span<const Vec> extraAcceleration) {
     const Real h = kernel_.h();
     const Real c0 = eos_.c0();
     const Real alpha = params_.alpha;
-    const Vec g = params_.gravity;
-    const bool hasExtra = !extraAcceleration.empty();
     const Real support2 = kernel_.support() * kernel_.support();
     pairVector_.resize(n);
     pairScalar_.resize(n);
@@ -371,11 +374,8 @@ void FluidSolver::forcePassHalf(std::span<const Vec> extraAcceleration) {
 #pragma omp for schedule(static)
         for (std::ptrdiff_t i = 0; i < ns; ++i) {
             const auto k = static_cast<std::size_t>(i);
-            Vec a = acc[k];
-            addBoundaryForces(k, p_.position[k], p_.pressure[k], invRho[k], a);
-            a += g;
-            if (hasExtra) a += extraAcceleration[k];
-            p_.acceleration[k] = a;
+            const Vec a =
+                completeAcceleration(k, acc[k], p_.pressure[k], invRho[k], extraAcceleration);
             vmax2 = std::max(vmax2, p_.velocity[k].squaredNorm());
             amax2 = std::max(amax2, a.squaredNorm());
         }

@@ -131,6 +131,10 @@ class FluidSolver {
     /// The boundary sets' terms of particle i's momentum and continuity sums, added to `acc`
     /// and `drho` in list order (shared by both forms of the passes).
     void addBoundaryForces(std::size_t i, const Vec& xi, Real pI, Real invRhoI, Vec& acc) const;
+    /// Particle i's fluid sum `acc` plus the boundary terms, gravity and the extra acceleration,
+    /// stored as its acceleration and returned (shared by both forms of the momentum pass).
+    Vec completeAcceleration(std::size_t i, Vec acc, Real pI, Real invRhoI,
+                             std::span<const Vec> extraAcceleration);
     void addBoundaryContinuity(std::size_t i, const Vec& xi, const Vec& vi, Real& drho) const;
     void recordBoundaryForces();
     void moveBoundaries(Real t);
