@@ -5,6 +5,7 @@
 /// is moving and the lists have been rebuilt. Reports particle-steps per second
 /// (items_per_second) and the share of time in the solver's phases. Run:
 ///   OMP_NUM_THREADS=2 build/release/bench/bench_wave_tank --benchmark_counters_tabular=true
+/// The third argument picks fluid.pair_loops (0 full, the default; 1 half).
 
 #include "apps/CaseBuilder.hpp"
 #include "apps/CaseConfig.hpp"
@@ -22,8 +23,11 @@ namespace {
 void waveTankStep(benchmark::State& state) {
     const double dx = 1.0 / static_cast<double>(state.range(0));       // range: particles per metre
     const double warmup = static_cast<double>(state.range(1)) / 100.0; // seconds simulated first
+    const bool half = state.range(2) != 0; // fluid.pair_loops: 0 full, 1 half
     app::FluidSetup setup = app::buildFluidCase(app::CaseConfig::load(
-        FLOESPH_SOURCE_DIR "/cases/wave_tank/case.ini", {"--case.dx=" + std::to_string(dx)}));
+        FLOESPH_SOURCE_DIR "/cases/wave_tank/case.ini",
+        {"--case.dx=" + std::to_string(dx),
+         std::string("--fluid.pair_loops=") + (half ? "half" : "full")}));
     FluidSolver solver(setup.params, std::move(setup.fluid));
     for (auto& b : setup.boundaries)
         solver.addBoundary(std::move(b));
@@ -48,10 +52,12 @@ void waveTankStep(benchmark::State& state) {
 } // namespace
 
 // dx = 1/100 m (100 000 fluid particles, the size) after 0.05 s, and the shipped
-// dx = 1/40 m (16 000) after 2 s.
+// dx = 1/40 m (16 000) after 2 s; each with the full and the half pair loops.
 BENCHMARK(waveTankStep)
-    ->Args({100, 5})
-    ->Args({40, 200})
+    ->Args({100, 5, 0})
+    ->Args({100, 5, 1})
+    ->Args({40, 200, 0})
+    ->Args({40, 200, 1})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(5.0)
     ->UseRealTime();

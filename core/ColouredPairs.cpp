@@ -1,5 +1,6 @@
 #include "core/ColouredPairs.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace floe {
@@ -43,6 +44,15 @@ void ColouredPairs::build(const CellGrid& grid, const NeighbourList& self) {
     for (std::size_t c = 0; c < cellCount; ++c)
         if (cellStart_[c + 1] > cellStart_[c])
             cells_[cursor_[colourOf(c)]++] = static_cast<Index>(c);
+    // The work before each cell in that order, to share a colour's cells out evenly.
+    workBefore_.resize(cells_.size() + 1);
+    workBefore_[0] = 0;
+    for (std::size_t k = 0; k < cells_.size(); ++k) {
+        std::size_t work = 0;
+        for (Index i : pointsOf(cells_[k]))
+            work += 1 + (laterStart_[i + 1] - laterStart_[i]);
+        workBefore_[k + 1] = workBefore_[k] + work;
+    }
 }
 
 } // namespace floe

@@ -19,6 +19,9 @@
 #include "core/NeighbourList.hpp"
 #include "core/Types.hpp"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <span>
 
 namespace floe {
@@ -44,18 +47,21 @@ class ColouredPairs {
     }
     std::size_t pairCount() const { return later_.size(); }
 
-    /// Calls row(i, laterOf(i)) for every particle i, the rows of one colour's cells shared out
-    /// cell by cell among the team inside a parallel region (one barrier per colour), on one
-    /// thread outside it; either way every particle receives its pairs in the same order. A row
-    /// may sum i's terms locally and add them to i once at its end: that order is fixed too.
+    /// Calls row(i, laterOf(i)) for every particle i. Inside a parallel region the cells of one
+    /// colour are shared out among the team in contiguous runs of about equal work (pairs plus
+    /// one per particle: a tank's surface and empty rows would leave a split by cell count
+    /// unbalanced), with one barrier per colour; outside a region one thread does all. Either
+    /// way every particle receives its pairs in the same order (a cell's pairs are never split),
+    /// so a row may sum i's terms locally and add them to i once at its end.
     template <class Row> void forEachRow(Row&& row) const {
+        const int team = omp_get_num_threads(), me = omp_get_thread_num();
         for (int c = 0; c < kColours; ++c) {
-            const auto cells = cellsOf(c);
-            const auto nc = static_cast<std::ptrdiff_t>(cells.size());
-#pragma omp for schedule(static)
-            for (std::ptrdiff_t k = 0; k < nc; ++k)
-                for (Index i : pointsOf(cells[k]))
+            const Index first = colourStart_[c], last = colourStart_[c + 1];
+            for (Index k = splitOf(me, team, first, last), end = splitOf(me + 1, team, first, last);
+                 k < end; ++k)
+                for (Index i : pointsOf(cells_[k]))
                     row(static_cast<std::size_t>(i), laterOf(static_cast<std::size_t>(i)));
+#pragma omp barrier
         }
     }
     /// Calls f(i, j) once for every pair, in forEachRow's order.
@@ -67,7 +73,26 @@ class ColouredPairs {
     }
 
   private:
+    /// The first cell (index into cells_) of member `part` of a team of `team` in a colour's
+    /// run [first, last): the cell boundary nearest to part/team of the colour's work, so
+    /// that each member's share is within one cell's work of an even split.
+    Index splitOf(int part, int team, Index first, Index last) const {
+        if (part <= 0) return first;
+        if (part >= team) return last;
+        const std::size_t base = workBefore_[first];
+        const std::size_t target = base + (workBefore_[last] - base) *
+                                              static_cast<std::size_t>(part) /
+                                              static_cast<std::size_t>(team);
+        // the first cell boundary at or past the target, or the one before it if nearer
+        auto k = static_cast<Index>(
+            std::lower_bound(workBefore_.begin() + first, workBefore_.begin() + last, target) -
+            workBefore_.begin());
+        if (k > first && target - workBefore_[k - 1] < workBefore_[k] - target) --k;
+        return k;
+    }
+
     Field<Index> cells_;
+    Field<std::size_t> workBefore_; ///< work of cells_[0 .. k) (pairs + points), k ≤ size
     Field<Index> colourStart_, cursor_;
     Field<Index> order_, cellStart_;
     Field<Index> later_;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -114,4 +115,58 @@ TEST(ColouredPairs, RejectsAGridOfAnotherSet) {
     other.build(few, 0.026);
     ColouredPairs p;
     EXPECT_THROW(p.build(other, c.list), std::invalid_argument);
+}
+
+TEST(ColouredPairs, SharesEachColourOutByWorkNotByCells) {
+    // A tank: dense water in the lower half of the grid, a sparse spray above it. Split by cell
+    // count, the member that gets the upper cells would idle at every colour's barrier.
+    Cloud c;
+    const Real dx = 0.01;
+    for (int j = 0; j < 40; ++j)
+        for (int i = 0; i < 60; ++i) {
+            if (j >= 20 && (i % 7 != 0 || j % 5 != 0)) continue;
+            Vec p = Vec::Zero();
+            p[0] = (i + 0.1 * (j % 3)) * dx;
+            p[kUp] = j * dx;
+            c.x.push_back(p);
+        }
+    c.grid.build(c.x, 0.026);
+    c.list.buildSelf(c.x, c.grid, 0.026);
+    c.pairs.build(c.grid, c.list);
+    const int kTeam = 2;
+    std::vector<std::vector<std::size_t>> work(ColouredPairs::kColours,
+                                               std::vector<std::size_t>(kTeam, 0));
+    // forEachRow has one barrier per colour, so counting the rows between them attributes
+    // each row to its colour: count per member, then find the colour by the row's cell.
+    std::vector<int> colourOfPoint(c.x.size(), -1);
+    for (int colour = 0; colour < ColouredPairs::kColours; ++colour)
+        for (Index cell : c.pairs.cellsOf(colour))
+            for (Index i : c.pairs.pointsOf(cell))
+                colourOfPoint[i] = colour;
+    int team = 0;
+#pragma omp parallel num_threads(kTeam)
+    {
+#pragma omp single
+        team = omp_get_num_threads();
+        const int me = omp_get_thread_num();
+        c.pairs.forEachRow([&](std::size_t i, std::span<const Index> later) {
+            work[colourOfPoint[i]][me] += 1 + later.size();
+        });
+    }
+    ASSERT_EQ(team, kTeam);
+    std::size_t total = 0;
+    for (int colour = 0; colour < ColouredPairs::kColours; ++colour) {
+        std::size_t largestCell = 0;
+        for (Index cell : c.pairs.cellsOf(colour)) {
+            std::size_t w = 0;
+            for (Index i : c.pairs.pointsOf(cell))
+                w += 1 + c.pairs.laterOf(static_cast<std::size_t>(i)).size();
+            largestCell = std::max(largestCell, w);
+        }
+        const std::size_t a = work[colour][0], b = work[colour][1];
+        total += a + b;
+        EXPECT_LE(a > b ? a - b : b - a, largestCell)
+            << "colour " << colour << ": " << a << " against " << b;
+    }
+    EXPECT_EQ(total, c.x.size() + c.pairs.pairCount());
 }
