@@ -24,10 +24,10 @@ void waveTankStep(benchmark::State& state) {
     const double dx = 1.0 / static_cast<double>(state.range(0));       // range: particles per metre
     const double warmup = static_cast<double>(state.range(1)) / 100.0; // seconds simulated first
     const bool half = state.range(2) != 0; // fluid.pair_loops: 0 full, 1 half
-    app::FluidSetup setup = app::buildFluidCase(app::CaseConfig::load(
-        FLOESPH_SOURCE_DIR "/cases/wave_tank/case.ini",
-        {"--case.dx=" + std::to_string(dx),
-         std::string("--fluid.pair_loops=") + (half ? "half" : "full")}));
+    app::FluidSetup setup = app::buildFluidCase(
+        app::CaseConfig::load(FLOESPH_SOURCE_DIR "/cases/wave_tank/case.ini",
+                              {"--case.dx=" + std::to_string(dx),
+                               std::string("--fluid.pair_loops=") + (half ? "half" : "full")}));
     FluidSolver solver(setup.params, std::move(setup.fluid));
     for (auto& b : setup.boundaries)
         solver.addBoundary(std::move(b));
