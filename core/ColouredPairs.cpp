@@ -1,6 +1,5 @@
 #include "core/ColouredPairs.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace floe {

@@ -136,8 +136,8 @@ TEST(ColouredPairs, SharesEachColourOutByWorkNotByCells) {
     const int kTeam = 2;
     std::vector<std::vector<std::size_t>> work(ColouredPairs::kColours,
                                                std::vector<std::size_t>(kTeam, 0));
-    // forEachRow has one barrier per colour, so counting the rows between them attributes
-    // each row to its colour: count per member, then find the colour by the row's cell.
+    // Each member's work per colour (pairs + points, as the split counts it); a row's colour is
+    // its cell's.
     std::vector<int> colourOfPoint(c.x.size(), -1);
     for (int colour = 0; colour < ColouredPairs::kColours; ++colour)
         for (Index cell : c.pairs.cellsOf(colour))
