@@ -239,8 +239,19 @@ void FluidSolver::densityGradientPass() {
 }
 
 void FluidSolver::forcePass(std::span<const Vec> extraAcceleration) {
+    // With α = 0 (the wave tank) Π_ij is +0 for every pair and adds nothing: the loops without
+    // it give the same sums bit for bit and skip a dot product, a branch that about half the
+    // pairs take (approaching or not: unpredictable) and a division per pair.
+    const bool viscous = params_.alpha != 0.0;
+    if (params_.halfPairs)
+        return viscous ? forcePassHalf<true>(extraAcceleration)
+                       : forcePassHalf<false>(extraAcceleration);
+    return viscous ? forcePassFull<true>(extraAcceleration)
+                   : forcePassFull<false>(extraAcceleration);
+}
+
+template <bool Viscous> void FluidSolver::forcePassFull(std::span<const Vec> extraAcceleration) {
     // Momentum, Z19 (16): −Σ_j m_j [(p_i + p_j)/(ρ_i ρ_j) + Π_ij] ∇_i W_ij + g.
-    if (params_.halfPairs) return forcePassHalf(extraAcceleration);
     ScopedTimer timer(timers_.forces);
     const auto n = static_cast<std::ptrdiff_t>(p_.size());
     const Real h = kernel_.h();
@@ -265,10 +276,12 @@ void FluidSolver::forcePass(std::span<const Vec> extraAcceleration) {
             Real factor = volume_[j] * (pI + p_.pressure[j]) * invRhoI;
             // Monaghan viscosity, fluid–fluid pairs only; mean sound speed c0 (the weakly
             // compressible ρ stays within ~1 % of ρ0, so c(ρ) differs from c0 by < 3 %).
-            const Real vr = (vi - viscousVelocity_[j]).dot(rij);
-            if (vr < 0.0)
-                factor += p_.mass[j] * fluid::artificialViscosity(vr, r2, h, alpha, c0,
-                                                                  0.5 * (rhoI + p_.density[j]));
+            if constexpr (Viscous) {
+                const Real vr = (vi - viscousVelocity_[j]).dot(rij);
+                if (vr < 0.0)
+                    factor += p_.mass[j] * fluid::artificialViscosity(vr, r2, h, alpha, c0,
+                                                                      0.5 * (rhoI + p_.density[j]));
+            }
             acc -= (Fij * factor) * rij;
         }
         acc =
@@ -322,7 +335,7 @@ void FluidSolver::addBoundaryContinuity(std::size_t i, const Vec& xi, const Vec&
     }
 }
 
-void FluidSolver::forcePassHalf(std::span<const Vec> extraAcceleration) {
+template <bool Viscous> void FluidSolver::forcePassHalf(std::span<const Vec> extraAcceleration) {
     // forcePass with each pair once: the pressure term of j is V_i (p_i + p_j)/ρ_j ∇_j W_ji
     // and ∇_j W_ji = −∇_i W_ij; Π_ij = Π_ji.
     ScopedTimer timer(timers_.forces);
@@ -359,12 +372,14 @@ void FluidSolver::forcePassHalf(std::span<const Vec> extraAcceleration) {
                 const Real pSum = pI + p_.pressure[j];
                 Real fi = volume_[j] * pSum * invRhoI;
                 Real fj = Vi * pSum * invRho[j];
-                const Real vr = (vi - viscousVelocity_[j]).dot(rij);
-                if (vr < 0.0) {
-                    const Real pi = fluid::artificialViscosity(vr, r2, h, alpha, c0,
-                                                               0.5 * (rhoI + p_.density[j]));
-                    fi += p_.mass[j] * pi;
-                    fj += mI * pi;
+                if constexpr (Viscous) {
+                    const Real vr = (vi - viscousVelocity_[j]).dot(rij);
+                    if (vr < 0.0) {
+                        const Real pi = fluid::artificialViscosity(vr, r2, h, alpha, c0,
+                                                                   0.5 * (rhoI + p_.density[j]));
+                        fi += p_.mass[j] * pi;
+                        fj += mI * pi;
+                    }
                 }
                 accI -= (Fij * fi) * rij;
                 acc[j] += (Fij * fj) * rij;

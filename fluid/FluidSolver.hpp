@@ -125,8 +125,11 @@ class FluidSolver {
     void forcePass(std::span<const Vec> extraAcceleration);
     void densityGradientPass();
     void continuityPass();
-    // The same passes with each fluid pair once (FluidParameters::halfPairs).
-    void forcePassHalf(std::span<const Vec> extraAcceleration);
+    // The momentum pass, each pair from both sides or (FluidParameters::halfPairs) once;
+    // Viscous = false leaves out the artificial viscosity, for α = 0.
+    template <bool Viscous> void forcePassFull(std::span<const Vec> extraAcceleration);
+    template <bool Viscous> void forcePassHalf(std::span<const Vec> extraAcceleration);
+    // The continuity pass with each fluid pair once.
     void continuityPassHalf();
     /// The boundary sets' terms of particle i's momentum and continuity sums, added to `acc`
     /// and `drho` in list order (shared by both forms of the passes).
