@@ -26,7 +26,7 @@ inline void reportFluidCounters(benchmark::State& state, const FluidSolver& solv
     state.counters["force_share"] = fo / total;
     state.counters["integrate_share"] = in / total;
     state.counters["neighbours_per_particle"] =
-        static_cast<double>(solver.fluidNeighbours().pairCount()) / np;
+        static_cast<double>(solver.fluidNeighbourEntries()) / np;
 }
 
 } // namespace floe::bench

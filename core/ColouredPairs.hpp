@@ -28,8 +28,9 @@ namespace floe {
 
 class ColouredPairs {
   public:
-    /// From a self list and the grid it was built on (cell size ≥ the list radius). Reuses its
-    /// buffers.
+    /// From a self list and the grid it was built on (cell size ≥ the list radius), or from
+    /// the list of later neighbours only (NeighbourList::buildLater), which gives the same
+    /// pairs in the same order. Reuses its buffers.
     void build(const CellGrid& grid, const NeighbourList& self);
 
     static constexpr int kColours = kDim == 2 ? 9 : 27;

@@ -35,7 +35,7 @@ void NeighbourList::buildImpl(std::span<const Vec> targets, std::span<const Vec>
             // Candidates come in cell order, and in index order within a cell, so each list's
             // order (hence every summation order) is the same whatever the thread count.
             grid.forEachCandidate(xi, [&](Index j) {
-                if ((xi - sources[j]).squaredNorm() < r2max && accept(i, j)) buf.push_back(j);
+                if (accept(i, j) && (xi - sources[j]).squaredNorm() < r2max) buf.push_back(j);
             });
             offsets_[i + 1] = buf.size() - before;
         }
@@ -55,6 +55,11 @@ void NeighbourList::buildImpl(std::span<const Vec> targets, std::span<const Vec>
 void NeighbourList::buildSelf(std::span<const Vec> points, const CellGrid& grid, Real radius) {
     buildImpl(points, points, grid, radius,
               [](std::size_t i, Index j) { return static_cast<std::size_t>(j) != i; });
+}
+
+void NeighbourList::buildLater(std::span<const Vec> points, const CellGrid& grid, Real radius) {
+    buildImpl(points, points, grid, radius,
+              [](std::size_t i, Index j) { return static_cast<std::size_t>(j) > i; });
 }
 
 void NeighbourList::buildCross(std::span<const Vec> targets, std::span<const Vec> sources,

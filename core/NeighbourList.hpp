@@ -17,6 +17,10 @@ class NeighbourList {
     /// Pairs within `radius` among `points` (i ≠ j). `grid` must have been built on `points`
     /// with a cell size ≥ radius.
     void buildSelf(std::span<const Vec> points, const CellGrid& grid, Real radius);
+    /// buildSelf's list with only the neighbours j > i of each i (each pair once, as
+    /// ColouredPairs takes them): the same entries in the same order, for half the distance
+    /// checks and half the memory.
+    void buildLater(std::span<const Vec> points, const CellGrid& grid, Real radius);
     /// For each target point, the source points (grid built on `sources`) within `radius`.
     void buildCross(std::span<const Vec> targets, std::span<const Vec> sources,
                     const CellGrid& sourceGrid, Real radius);

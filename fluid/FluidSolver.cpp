@@ -163,8 +163,13 @@ void FluidSolver::rebuildNeighbours() {
     ScopedTimer timer(timers_.neighbours);
     const Real radius = kernel_.support() * (1.0 + kSkin);
     grid_.build(p_.position, radius);
-    fluidList_.buildSelf(p_.position, grid_, radius);
-    if (params_.halfPairs) pairs_.build(grid_, fluidList_);
+    if (params_.halfPairs) {
+        // The half passes read only the pairs j > i: the full list is never built.
+        fluidList_.buildLater(p_.position, grid_, radius);
+        pairs_.build(grid_, fluidList_);
+    } else {
+        fluidList_.buildSelf(p_.position, grid_, radius);
+    }
     builtPosition_.assign(p_.position.begin(), p_.position.end());
     for (auto& b : boundaries_) {
         b.grid.build(b.set->position, radius);

@@ -97,7 +97,13 @@ class FluidSolver {
     const TaitEos& eos() const { return eos_; }
     /// Grid over the current fluid positions (valid between steps).
     const CellGrid& grid() const { return grid_; }
+    /// The fluid's self list: every pair from both sides, or with halfPairs each pair once
+    /// (the neighbours j > i of i).
     const NeighbourList& fluidNeighbours() const { return fluidList_; }
+    /// Entries of the full self list (each pair counted from both sides), either way.
+    std::size_t fluidNeighbourEntries() const {
+        return params_.halfPairs ? 2 * fluidList_.pairCount() : fluidList_.pairCount();
+    }
     std::size_t boundaryCount() const { return boundaries_.size(); }
     const BoundaryParticles& boundary(std::size_t k) const { return *boundaries_[k].set; }
     /// Original index of each particle (the store is re-sorted by cell now and then).
@@ -153,8 +159,8 @@ class FluidSolver {
     bool initialised_ = false;
 
     CellGrid grid_;
-    NeighbourList fluidList_;
-    ColouredPairs pairs_; ///< fluidList_'s pairs once each, with halfPairs
+    NeighbourList fluidList_; ///< with halfPairs only the neighbours j > i (buildLater)
+    ColouredPairs pairs_;     ///< fluidList_'s pairs in colours, with halfPairs
     std::vector<BoundaryLink> boundaries_;
 
     Field<Index> id_;

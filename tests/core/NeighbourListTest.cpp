@@ -47,6 +47,27 @@ TEST(NeighbourList, SelfEqualsBruteForce) {
     EXPECT_EQ(list.pairCount(), brute.size());
 }
 
+TEST(NeighbourList, LaterListIsTheSelfListsLaterNeighboursInItsOrder) {
+    // ColouredPairs' rows, hence every sum of the half pair loops, follow the list's order:
+    // the later list must hold exactly the self list's j > i, in the same order.
+    const auto pts = randomCloud(3000, 1.0, 11);
+    const Real radius = 0.08;
+    CellGrid grid;
+    grid.build(pts, radius);
+    NeighbourList self, later;
+    self.buildSelf(pts, grid, radius);
+    later.buildLater(pts, grid, radius);
+    ASSERT_EQ(later.size(), self.size());
+    EXPECT_EQ(2 * later.pairCount(), self.pairCount());
+    for (std::size_t i = 0; i < self.size(); ++i) {
+        std::vector<Index> expected;
+        for (Index j : self.of(i))
+            if (static_cast<std::size_t>(j) > i) expected.push_back(j);
+        const auto got = later.of(i);
+        ASSERT_EQ(std::vector<Index>(got.begin(), got.end()), expected) << "row " << i;
+    }
+}
+
 TEST(NeighbourList, CrossAndTransposeEqualBruteForce) {
     const auto a = randomCloud(1500, 1.0, 11);
     const auto b = randomCloud(900, 1.2, 13); // partly outside a's box
