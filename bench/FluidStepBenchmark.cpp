@@ -52,16 +52,14 @@ void fluidStep(benchmark::State& state) {
     bench::reportFluidCounters(state, solver, before, steps);
     const auto np = static_cast<double>(solver.particles().size());
     // Per-particle memory of the fluid store, scratch arrays and the self neighbour list (with
-    // fluid.pair_loops = half: the pairs once, j > i, in the list and again in ColouredPairs'
-    // rows, with their offsets and the grid order, and the half passes' scratch: A, b or a, two
-    // scalars per particle).
+    // fluid.pair_loops = half: the pairs once, j > i, in ColouredPairs' list with its offsets,
+    // the grid order and the half passes' scratch: A, b or a, two scalars per particle).
     const double entries = static_cast<double>(solver.fluidNeighbours().pairCount());
     const double storeBytes = 4 * sizeof(Vec) + 4 * sizeof(Real); // x v a ξ, ρ m p Dρ
     const double scratchBytes = 2 * sizeof(Vec) + sizeof(Real) + sizeof(Index); // ∇ρ, v*, ρ½, id
     const double listBytes = entries * sizeof(Index) + (np + 1) * sizeof(std::size_t);
-    const double halfBytes = half ? (entries * sizeof(Index)) / np + sizeof(std::size_t) +
-                                        sizeof(Index) + sizeof(Mat) + sizeof(Vec) + 2 * sizeof(Real)
-                                  : 0.0;
+    const double halfBytes =
+        half ? sizeof(Index) + sizeof(Mat) + sizeof(Vec) + 2 * sizeof(Real) : 0.0;
     state.counters["bytes_per_particle"] = storeBytes + scratchBytes + listBytes / np + halfBytes;
     state.counters["half_pairs"] = half ? 1.0 : 0.0;
 }

@@ -4,21 +4,12 @@
 
 namespace floe {
 
-void ColouredPairs::build(const CellGrid& grid, const NeighbourList& self) {
-    const std::size_t n = self.size();
-    if (grid.order().size() != n)
-        throw std::invalid_argument("ColouredPairs: the grid and the list are of other sets");
+void ColouredPairs::build(const CellGrid& grid, std::span<const Vec> points, Real radius) {
+    if (grid.order().size() != points.size())
+        throw std::invalid_argument("ColouredPairs: the grid is of another set of points");
+    later_.buildLater(points, grid, radius);
     order_.assign(grid.order().begin(), grid.order().end());
     cellStart_.assign(grid.cellStart().begin(), grid.cellStart().end());
-    // Each row's later neighbours, in the row's order.
-    laterStart_.resize(n + 1);
-    laterStart_[0] = 0;
-    later_.clear();
-    for (std::size_t i = 0; i < n; ++i) {
-        for (Index j : self.of(i))
-            if (static_cast<std::size_t>(j) > i) later_.push_back(j);
-        laterStart_[i + 1] = later_.size();
-    }
     // Non-empty cells by colour (counting sort, increasing cell index within a colour).
     const IVec dims = grid.dims();
     const std::size_t cellCount = grid.cellCount();
@@ -49,7 +40,7 @@ void ColouredPairs::build(const CellGrid& grid, const NeighbourList& self) {
     for (std::size_t k = 0; k < cells_.size(); ++k) {
         std::size_t work = 0;
         for (Index i : pointsOf(cells_[k]))
-            work += 1 + (laterStart_[i + 1] - laterStart_[i]);
+            work += 1 + laterOf(static_cast<std::size_t>(i)).size();
         workBefore_[k + 1] = workBefore_[k] + work;
     }
 }

@@ -28,10 +28,11 @@ namespace floe {
 
 class ColouredPairs {
   public:
-    /// From a self list and the grid it was built on (cell size ≥ the list radius), or from
-    /// the list of later neighbours only (NeighbourList::buildLater), which gives the same
-    /// pairs in the same order. Reuses its buffers.
-    void build(const CellGrid& grid, const NeighbourList& self);
+    /// The pairs within `radius` among `points`, on `grid` built over them (cell size ≥
+    /// radius): the neighbours j > i of each i in the order a self list holds them
+    /// (NeighbourList::buildLater), so the sums are taken in the self list's order. The pairs
+    /// are held here only, once; buffers are reused between builds.
+    void build(const CellGrid& grid, std::span<const Vec> points, Real radius);
 
     static constexpr int kColours = kDim == 2 ? 9 : 27;
     /// The non-empty cells of colour k, in increasing cell index.
@@ -43,10 +44,10 @@ class ColouredPairs {
         return {order_.data() + cellStart_[cell], order_.data() + cellStart_[cell + 1]};
     }
     /// The neighbours j > i of particle i, in the self list's order.
-    std::span<const Index> laterOf(std::size_t i) const {
-        return {later_.data() + laterStart_[i], later_.data() + laterStart_[i + 1]};
-    }
-    std::size_t pairCount() const { return later_.size(); }
+    std::span<const Index> laterOf(std::size_t i) const { return later_.of(i); }
+    std::size_t pairCount() const { return later_.pairCount(); }
+    /// The pairs as a list of later neighbours (for memory and pair counts).
+    const NeighbourList& laterList() const { return later_; }
 
     /// Calls row(i, laterOf(i)) for every particle i. Inside a parallel region the cells of one
     /// colour are shared out among the team in contiguous runs of about equal work (pairs plus
@@ -96,8 +97,7 @@ class ColouredPairs {
     Field<std::size_t> workBefore_; ///< work of cells_[0 .. k) (pairs + points), k ≤ size
     Field<Index> colourStart_, cursor_;
     Field<Index> order_, cellStart_;
-    Field<Index> later_;
-    Field<std::size_t> laterStart_;
+    NeighbourList later_; ///< each i's neighbours j > i
 };
 
 } // namespace floe

@@ -164,9 +164,9 @@ void FluidSolver::rebuildNeighbours() {
     const Real radius = kernel_.support() * (1.0 + kSkin);
     grid_.build(p_.position, radius);
     if (params_.halfPairs) {
-        // The half passes read only the pairs j > i: the full list is never built.
-        fluidList_.buildLater(p_.position, grid_, radius);
-        pairs_.build(grid_, fluidList_);
+        // The half passes read only the pairs j > i, which ColouredPairs builds and holds: the
+        // full list is never built.
+        pairs_.build(grid_, p_.position, radius);
     } else {
         fluidList_.buildSelf(p_.position, grid_, radius);
     }

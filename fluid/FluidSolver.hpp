@@ -97,12 +97,14 @@ class FluidSolver {
     const TaitEos& eos() const { return eos_; }
     /// Grid over the current fluid positions (valid between steps).
     const CellGrid& grid() const { return grid_; }
-    /// The fluid's self list: every pair from both sides, or with halfPairs each pair once
-    /// (the neighbours j > i of i).
-    const NeighbourList& fluidNeighbours() const { return fluidList_; }
+    /// The fluid's neighbours: the self list (every pair from both sides), or with halfPairs
+    /// the neighbours j > i of each i, each pair once (ColouredPairs' list).
+    const NeighbourList& fluidNeighbours() const {
+        return params_.halfPairs ? pairs_.laterList() : fluidList_;
+    }
     /// Entries of the full self list (each pair counted from both sides), either way.
     std::size_t fluidNeighbourEntries() const {
-        return params_.halfPairs ? 2 * fluidList_.pairCount() : fluidList_.pairCount();
+        return params_.halfPairs ? 2 * pairs_.pairCount() : fluidList_.pairCount();
     }
     std::size_t boundaryCount() const { return boundaries_.size(); }
     const BoundaryParticles& boundary(std::size_t k) const { return *boundaries_[k].set; }
@@ -159,8 +161,8 @@ class FluidSolver {
     bool initialised_ = false;
 
     CellGrid grid_;
-    NeighbourList fluidList_; ///< with halfPairs only the neighbours j > i (buildLater)
-    ColouredPairs pairs_;     ///< fluidList_'s pairs in colours, with halfPairs
+    NeighbourList fluidList_; ///< the self list, without halfPairs
+    ColouredPairs pairs_;     ///< with halfPairs: the pairs j > i, once, in colours
     std::vector<BoundaryLink> boundaries_;
 
     Field<Index> id_;

@@ -40,8 +40,8 @@ Cloud makeCloud(Real radius) {
         c.x.push_back(p);
     }
     c.grid.build(c.x, radius);
-    c.list.buildSelf(c.x, c.grid, radius);
-    c.pairs.build(c.grid, c.list);
+    c.list.buildSelf(c.x, c.grid, radius); // the reference the pairs are checked against
+    c.pairs.build(c.grid, c.x, radius);
     return c;
 }
 } // namespace
@@ -63,6 +63,14 @@ TEST(ColouredPairs, HoldsEveryPairOfTheListOnce) {
     EXPECT_EQ(fromPairs, fromList);
     EXPECT_EQ(c.pairs.pairCount(), fromList.size());
     EXPECT_GT(calls, 1000u);
+    // Each row in the self list's order, which the half loops' sums follow.
+    for (std::size_t i = 0; i < c.list.size(); ++i) {
+        std::vector<Index> later;
+        for (Index j : c.list.of(i))
+            if (static_cast<std::size_t>(j) > i) later.push_back(j);
+        const auto row = c.pairs.laterOf(i);
+        EXPECT_EQ(std::vector<Index>(row.begin(), row.end()), later) << "row " << i;
+    }
 }
 
 TEST(ColouredPairs, CellsOfOneColourWriteToDisjointPoints) {
@@ -114,7 +122,7 @@ TEST(ColouredPairs, RejectsAGridOfAnotherSet) {
     Field<Vec> few(3, Vec::Zero());
     other.build(few, 0.026);
     ColouredPairs p;
-    EXPECT_THROW(p.build(other, c.list), std::invalid_argument);
+    EXPECT_THROW(p.build(other, c.x, 0.026), std::invalid_argument);
 }
 
 TEST(ColouredPairs, SharesEachColourOutByWorkNotByCells) {
@@ -132,7 +140,7 @@ TEST(ColouredPairs, SharesEachColourOutByWorkNotByCells) {
         }
     c.grid.build(c.x, 0.026);
     c.list.buildSelf(c.x, c.grid, 0.026);
-    c.pairs.build(c.grid, c.list);
+    c.pairs.build(c.grid, c.x, 0.026);
     const int kTeam = 2;
     std::vector<std::vector<std::size_t>> work(ColouredPairs::kColours,
                                                std::vector<std::size_t>(kTeam, 0));
