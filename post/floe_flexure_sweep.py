@@ -31,7 +31,8 @@ period): the mid-plate flexure amplitude per unit incident amplitude, times the 
 amplitude; also drawn as the straight line of the nominal wave, theory x H/2.
 
 --dry-run writes the case files and prints the commands without running them; --analyse-only
-skips the runs. Writes OUTROOT/floe_flexure_sweep.csv/.md and OUTROOT/floe_flexure_sweep.png.
+skips the runs. Only runs whose last segment completed are analysed (the others are named and
+left out), so --analyse-only during a sweep gives the figure of the runs finished so far. Writes OUTROOT/floe_flexure_sweep.csv/.md and OUTROOT/floe_flexure_sweep.png.
 Each run at case.ini's resolution takes hours (cases/floe_flexure/README.md).
 """
 
@@ -313,6 +314,13 @@ def main(argv=None):
     for L, H, case, out in jobs:
         try:
             last = segments(out)[-1]
+            report = fp.read_run(last)
+            if report.get("status") != "completed":
+                # the last periods of a run cut short are not the steady periods asked for
+                print(f"floe_flexure_sweep.py: {out}: not finished ({report.get('status')} at "
+                      f"t = {float(report.get('t_reached', 0)):.3f} s); left out",
+                      file=sys.stderr)
+                continue
             fmax, famp, run = mid_flexure(last, args.periods)
             a_inc, _ = incident_of(last, run, args.periods, args.incident)
             per_a = theory_per_amplitude(run)

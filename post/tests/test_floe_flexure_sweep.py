@@ -4,6 +4,7 @@ import json
 import os
 import tempfile
 import unittest
+import unittest.mock
 
 import numpy as np
 
@@ -123,6 +124,26 @@ class Reading(unittest.TestCase):
                              os.path.join(out["1.5"], "snap_000004.h5"))
             self.assertIn(f"--output.dir={out['1.5']}_2", calls[2])
             self.assertEqual(rc, 1)  # the fake runs wrote nothing to analyse
+
+    def test_only_completed_runs_are_analysed(self):
+        with tempfile.TemporaryDirectory() as folder:
+            wave = syn.wave_report(period=0.8, height=0.02)
+            t = np.arange(0, 8.0, 0.005)
+            probe = {"t": t, "flexure_mid": 7e-4 * np.cos(wave["omega"] * t)}
+            for L, status in (("0.5", "completed"), ("1.5", "interrupted")):
+                out = os.path.join(folder, f"L{L}_H0.02", "out")
+                syn.write_run(out, {}, wave, status=status)
+                syn.write_probes(out, probe)
+            with unittest.mock.patch.object(sweep, "theory_per_amplitude", return_value=0.05):
+                rc, text = quiet(sweep.main, [folder, "--base", BASE, "--lengths", "0.5", "1.5",
+                                              "--heights", "0.02", "--analyse-only",
+                                              "--incident", "stokes"])
+            self.assertEqual(rc, 0)
+            self.assertIn("L1.5_H0.02/out: not finished (interrupted", text)
+            with open(os.path.join(folder, "floe_flexure_sweep.csv")) as f:
+                lines = f.read().splitlines()
+            self.assertEqual(len(lines), 2)  # the header and the completed run
+            self.assertTrue(lines[1].startswith("0.5,0.02,"))
 
     def test_a_segment_killed_before_its_first_snapshot_is_run_again_in_place(self):
         with tempfile.TemporaryDirectory() as folder:
