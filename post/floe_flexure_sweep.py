@@ -4,7 +4,7 @@ one scripted sweep of cases/floe_flexure runs, and its figure against linear the
 
     /usr/bin/python3 post/floe_flexure_sweep.py OUTROOT [--base cases/floe_flexure/case.ini]
         [--lengths 0.5 1.0 1.5] [--heights 0.012732 0.031831 0.047746] [--threads 2]
-        [--periods 5] [--incident separated:0.4,0.65|stokes] [--floesph build/release/floesph]
+        [--jobs 1] [--periods 5] [--incident separated:0.4,0.65|stokes] [--floesph build/release/floesph]
         [--dry-run] [--analyse-only]
 
 For each plate length L and wave height H it writes OUTROOT/L{L}_H{H}/case.ini from the base
@@ -16,7 +16,10 @@ to OUTROOT/L{L}_H{H}/out. A plate longer than the base's gets case.t_end longer 
 waves' group takes to cover the extra length, (L - L_base)/c_g rounded up to 0.1 s, so that
 the last --periods periods are as steady along the whole plate as in the base case.
 
-Then it runs `floesph run` on each, and can be stopped and started again: a run whose run.json
+Then it runs `floesph run` on each, --jobs at a time with --threads each (on the 2-core
+machine `--jobs 2 --threads 1` does the sweep 1.6x faster than one run at a time on two
+threads: a floe_flexure run's solid of 1600 particles gains little from a second thread,
+docs/PERFORMANCE.md), and can be stopped and started again: a run whose run.json
 says "completed" is skipped, one interrupted (Ctrl-C, SIGTERM) or killed goes on from its last
 snapshot into OUTROOT/L{L}_H{H}/out_2 (out_3, ...), one that failed is reported and left
 (next_run). From
@@ -45,6 +48,7 @@ import re
 import shutil
 import subprocess
 import sys
+import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
@@ -186,16 +190,35 @@ def next_run(case, out, floesph, threads):
     return base
 
 
-def run_to_end(cmd):
-    """Run `cmd` and return its exit code. A Ctrl-C reaches the run too (the terminal signals
-    the whole process group), which then stops with a snapshot to resume from: the sweep waits
-    for that instead of killing the run mid-step, as subprocess.call would."""
-    child = subprocess.Popen(cmd)
-    while True:
+def run_all(commands, jobs):
+    """Run `commands` ((case, argv) pairs), `jobs` at a time in list order; returns 130 or 143
+    when a run was interrupted (the others then running are waited for, none is started after
+    it), else 0. A run that fails is reported and the sweep goes on. A Ctrl-C reaches the runs
+    too (the terminal signals the whole process group), which then stop with a snapshot to
+    resume from: the sweep waits for that instead of killing them mid-step."""
+    pending, running, interrupted = list(commands), [], 0
+    while running or (pending and not interrupted):
+        while pending and len(running) < jobs and not interrupted:
+            case, cmd = pending.pop(0)
+            print(" ".join(cmd), flush=True)
+            running.append((case, subprocess.Popen(cmd)))
         try:
-            return child.wait()
+            time.sleep(0.2)
         except KeyboardInterrupt:
-            continue
+            pass
+        still = []
+        for case, child in running:
+            rc = child.poll()
+            if rc is None:
+                still.append((case, child))
+            elif rc in (130, 143):
+                print(f"floe_flexure_sweep.py: {case} interrupted; the same command goes on "
+                      "from its snapshot", file=sys.stderr)
+                interrupted = interrupted or rc
+            elif rc != 0:
+                print(f"floe_flexure_sweep.py: {case} ended with exit {rc}", file=sys.stderr)
+        running = still
+    return interrupted
 
 
 def resume_point(folder):
@@ -268,7 +291,8 @@ def main(argv=None):
     ap.add_argument("--base", default="cases/floe_flexure/case.ini")
     ap.add_argument("--lengths", nargs="+", type=float, default=[0.5, 1.0, 1.5])
     ap.add_argument("--heights", nargs="+", type=float, default=[0.012732, 0.031831, 0.047746])
-    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--threads", type=int, default=2, help="threads of each run")
+    ap.add_argument("--jobs", type=int, default=1, help="runs at the same time")
     ap.add_argument("--periods", type=int, default=5)
     ap.add_argument("--incident", default="separated:0.4,0.65",
                     help="separated:X1,X2 (default 0.4,0.65) or stokes")
@@ -291,25 +315,19 @@ def main(argv=None):
     except (OSError, ValueError, IndexError) as e:
         print(f"floe_flexure_sweep.py: {e}", file=sys.stderr)
         return 2
+    commands = []
     for L, H, case, out in jobs:
         cmd = next_run(case, out, args.floesph, args.threads)
-        if cmd is None:
-            continue
-        if args.dry_run:
-            print(" ".join(cmd))
-            continue
-        if args.analyse_only:
-            continue
-        print(" ".join(cmd), flush=True)
-        rc = run_to_end(cmd)
-        if rc in (130, 143):
-            print(f"floe_flexure_sweep.py: {case} interrupted; the same command goes on from "
-                  "its snapshot", file=sys.stderr)
-            return rc
-        if rc != 0:
-            print(f"floe_flexure_sweep.py: {case} ended with exit {rc}", file=sys.stderr)
+        if cmd is not None:
+            commands.append((case, cmd))
     if args.dry_run:
+        for _, cmd in commands:
+            print(" ".join(cmd))
         return 0
+    if not args.analyse_only:
+        rc = run_all(commands, args.jobs)
+        if rc:
+            return rc
     rows = []
     for L, H, case, out in jobs:
         try:

@@ -180,6 +180,25 @@ class Reading(unittest.TestCase):
             with open(log) as f:
                 self.assertEqual(len(f.read().split()), 1)
 
+    def test_jobs_run_at_the_same_time_and_an_interrupt_starts_no_more(self):
+        with tempfile.TemporaryDirectory() as folder:
+            log, fake = fake_floesph(folder, 'start "$2"', f'sleep 0.5\necho end "$2" >> {folder}/calls.log\n')
+            rc, _ = quiet(sweep.main, [folder, "--base", BASE, "--lengths", "0.5", "1.5",
+                                       "--heights", "0.01", "--floesph", fake, "--jobs", "2",
+                                       "--threads", "1"])
+            with open(log) as f:
+                events = [line.split()[0] for line in f if line.strip()]
+            self.assertEqual(events, ["start", "start", "end", "end"])
+            self.assertEqual(rc, 1)  # the fake runs wrote nothing to analyse
+            # an interrupted run: the one beside it finishes, the third is not started
+            log, fake = fake_floesph(folder, 'start "$2"', 'exit 130\n')
+            os.remove(log)
+            rc, _ = quiet(sweep.main, [folder, "--base", BASE, "--lengths", "0.5", "1", "1.5",
+                                       "--heights", "0.01", "--floesph", fake, "--jobs", "2"])
+            self.assertEqual(rc, 130)
+            with open(log) as f:
+                self.assertEqual(len(f.read().splitlines()), 2)
+
     def test_dry_run_writes_case_files_only(self):
         with tempfile.TemporaryDirectory() as folder:
             rc, text = quiet(sweep.main, [folder, "--base", BASE, "--lengths", "0.5", "1.5",
