@@ -17,9 +17,8 @@ waves' group takes to cover the extra length, (L - L_base)/c_g rounded up to 0.1
 the last --periods periods are as steady along the whole plate as in the base case.
 
 Then it runs `floesph run` on each, --jobs at a time with --threads each (on the 2-core
-machine `--jobs 2 --threads 1` does the sweep 1.6x faster than one run at a time on two
-threads: a floe_flexure run's solid of 1600 particles gains little from a second thread,
-docs/PERFORMANCE.md), and can be stopped and started again: a run whose run.json
+machine `--jobs 2 --threads 1` does the sweep about 1.4x faster than one run at a time on two
+threads, docs/PERFORMANCE.md), and can be stopped and started again: a run whose run.json
 says "completed" is skipped, one interrupted (Ctrl-C, SIGTERM) or killed goes on from its last
 snapshot into OUTROOT/L{L}_H{H}/out_2 (out_3, ...), one that failed is reported and left
 (next_run). From
