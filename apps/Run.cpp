@@ -131,7 +131,8 @@ std::string resumeCommand(const fs::path& caseFile, const RunOptions& options, i
     fs::path dir = outDir;
     if (!dir.has_filename()) dir = dir.parent_path(); // "out/" names the folder "out"
     cmd += " " + shellWord("--output.dir=" + dir.string() + "_resumed");
-    // The same thread count: a resumed run is bit for bit the uninterrupted one only then.
+    // The run's own thread count, for its speed: any count resumes bit for bit (the solvers'
+    // sums do not depend on it, tests/apps/ExactRestartTest.cpp).
     cmd += " --threads " + std::to_string(threads);
     if (!options.plots) cmd += " --no-plots";
     if (!options.progress) cmd += " --no-progress";

@@ -25,7 +25,7 @@ const char* kUsage = R"(usage:
   floesph run CASE.ini [--section.key=value ...] [--threads N] [--no-plots] [--no-progress]
                     [--resume OUTDIR/snap_NNNNNN.h5]
                         continue a run (any mode) from one of its snapshots, bit for bit
-                        (same case, overrides and --threads; another output.dir)
+                        (same case and overrides, any --threads; another output.dir)
   floesph compare CASE.ini [--schemes a,b,...|all] [--section.key=value ...] [--threads N]
                         [--no-plots] [--no-progress]
                         run a coupled case once per interface scheme and tabulate them

@@ -1,5 +1,6 @@
 /// Exact restart (issue 16 item 1): a run continued with `floesph run CASE --resume SNAP` ends
-/// bit for bit where the uninterrupted run ends, same thread count: every dataset of the last
+/// bit for bit where the uninterrupted run ends, on the same or another thread count: every
+/// dataset of the last
 /// snapshot (the particle sets and the restart_* state) is equal, and probes.csv is the same
 /// byte for byte after the snapshot's time. Fluid mode (the small dam break, from an output
 /// snapshot and from the snapshot an interrupted run wrote between output times) and solid
@@ -95,10 +96,10 @@ std::string damBreak(const fs::path& out, const std::string& tEnd) {
 /// Run to the end; resume from `snapshot` of that run into `resumed`; compare the ends.
 void expectExactResume(const fs::path& caseFile, const fs::path& full, const fs::path& snapshot,
                        const fs::path& resumed, const fs::path& lastFull,
-                       const fs::path& lastResumed) {
-    const auto r =
-        runFloesph("run " + caseFile.string() + " --no-progress --threads 1 " +
-                   "--output.dir=" + resumed.string() + " --resume " + snapshot.string());
+                       const fs::path& lastResumed, int threads = 1) {
+    const auto r = runFloesph("run " + caseFile.string() + " --no-progress --threads " +
+                              std::to_string(threads) + " --output.dir=" + resumed.string() +
+                              " --resume " + snapshot.string());
     ASSERT_EQ(r.code, 0) << r.output;
     expectSameSnapshot(lastFull, lastResumed);
     const double t = floe::io::SnapshotReader(snapshot).time();
@@ -195,6 +196,10 @@ TEST(ExactRestart, CoupledFloeWithMooringAndLoadResumedEndsBitForBit) {
     ASSERT_EQ(r.code, 0) << r.output;
     expectExactResume(f, full, full / "snap_000001.h5", resumed, full / "snap_000003.h5",
                       resumed / "snap_000002.h5");
+    // Resumed on another thread count (as post/floe_flexure_sweep.py --jobs may): the same bits.
+    expectExactResume(f, full, full / "snap_000001.h5", tmp.path() / "resumed_2threads",
+                      full / "snap_000003.h5", tmp.path() / "resumed_2threads" / "snap_000002.h5",
+                      2);
 }
 
 TEST(ExactRestart, CoupledGateResumedEndsBitForBitWithEveryScheme) {
