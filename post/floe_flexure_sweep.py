@@ -5,7 +5,7 @@ one scripted sweep of cases/floe_flexure runs, and its figure against linear the
     /usr/bin/python3 post/floe_flexure_sweep.py OUTROOT [--base cases/floe_flexure/case.ini]
         [--lengths 0.5 1.0 1.5] [--heights 0.012732 0.031831 0.047746] [--threads 2]
         [--jobs 1] [--periods 5] [--incident separated:0.4,0.65|stokes] [--floesph build/release/floesph]
-        [--dry-run] [--analyse-only]
+        [--dry-run] [--analyse-only] [--status]
 
 For each plate length L and wave height H it writes OUTROOT/L{L}_H{H}/case.ini from the base
 case: the plate keeps the base plate's left end, thickness and draft and gets length L; the two
@@ -34,7 +34,9 @@ amplitude; also drawn as the straight line of the nominal wave, theory x H/2.
 
 --dry-run writes the case files and prints the commands without running them; --analyse-only
 skips the runs. Only runs whose last segment completed are analysed (the others are named and
-left out), so --analyse-only during a sweep gives the figure of the runs finished so far. Writes OUTROOT/floe_flexure_sweep.csv/.md and OUTROOT/floe_flexure_sweep.png.
+left out), so --analyse-only during a sweep gives the figure of the runs finished so far;
+--status prints how far each run has got (also while the sweep runs) and runs nothing.
+Writes OUTROOT/floe_flexure_sweep.csv/.md and OUTROOT/floe_flexure_sweep.png.
 Each run at case.ini's resolution takes hours (cases/floe_flexure/README.md).
 """
 
@@ -220,6 +222,38 @@ def run_all(commands, jobs):
     return interrupted
 
 
+def status_of(case, out):
+    """One line on how far the sweep run `out` of `case` has got: completed (with its wall
+    time), failed, or the time its probes have reached of case.t_end (running, or stopped and
+    waiting for the sweep to go on), or not started."""
+    folders = segments(out)
+    try:
+        report = fp.read_run(folders[-1])
+    except fp.PostError:
+        report = {}
+    status = str(report.get("status", ""))
+    if status == "completed":
+        wall = sum(float(fp.read_run(f).get("wall_seconds", 0.0)) for f in folders
+                   if os.path.isfile(os.path.join(f, "run.json")))
+        return f"completed ({len(folders)} segment(s), {wall / 3600:.2f} h of runs)"
+    if status.startswith("failed"):
+        return status
+    with open(case, encoding="utf-8") as f:
+        t_end = float(_key_line(f.read(), "case", "t_end")[0][2])
+    reached = None
+    for folder in reversed(folders):
+        probes = os.path.join(folder, "probes.csv")
+        if os.path.isfile(probes):
+            with open(probes, encoding="utf-8") as f:
+                lines = [line for line in f.read().splitlines()[1:] if line.strip()]
+            if lines:
+                reached = float(lines[-1].split(",", 1)[0])
+                break
+    if reached is None:
+        return "not started"
+    return f"t = {reached:.3f} of {t_end:g} s ({100 * reached / t_end:.0f} %)"
+
+
 def resume_point(folder):
     """Absolute path of the snapshot to continue the run in `folder` from, or None."""
     try:
@@ -298,6 +332,8 @@ def main(argv=None):
     ap.add_argument("--floesph", default="build/release/floesph")
     ap.add_argument("--dry-run", action="store_true")
     ap.add_argument("--analyse-only", action="store_true")
+    ap.add_argument("--status", action="store_true",
+                    help="print how far each run has got, and run nothing")
     args = ap.parse_args(argv)
     try:
         with open(args.base, encoding="utf-8") as f:
@@ -314,6 +350,10 @@ def main(argv=None):
     except (OSError, ValueError, IndexError) as e:
         print(f"floe_flexure_sweep.py: {e}", file=sys.stderr)
         return 2
+    if args.status:
+        for L, H, case, out in jobs:
+            print(f"{run_name(L, H)}: {status_of(case, out)}")
+        return 0
     commands = []
     for L, H, case, out in jobs:
         cmd = next_run(case, out, args.floesph, args.threads)

@@ -199,6 +199,26 @@ class Reading(unittest.TestCase):
             with open(log) as f:
                 self.assertEqual(len(f.read().splitlines()), 2)
 
+    def test_status_tells_how_far_each_run_has_got(self):
+        with tempfile.TemporaryDirectory() as folder:
+            out = {L: os.path.join(folder, f"L{L}_H0.01", "out") for L in ("0.5", "1", "1.5", "2")}
+            syn.write_run(out["0.5"], {}, None, status="completed")
+            syn.write_run(out["0.5"] + "_2", {}, None, status="completed")
+            syn.write_run(out["2"], {}, None, status="failed: body_1 left the tank")
+            # running in a second segment: its probes so far, no run.json yet
+            syn.write_run(out["1"], {}, None, status="interrupted")
+            syn.write_probes(out["1"], {"t": np.array([0.0, 1.0]), "heave": np.zeros(2)})
+            syn.write_probes(out["1"] + "_2", {"t": np.array([1.0, 2.0, 2.4]), "heave": np.zeros(3)})
+            rc, text = quiet(sweep.main, [folder, "--base", BASE, "--lengths", "0.5", "1", "1.5",
+                                          "2", "--heights", "0.01", "--status"])
+            self.assertEqual(rc, 0)
+            lines = dict(line.split(": ", 1) for line in text.splitlines())
+            self.assertTrue(lines["L0.5_H0.01"].startswith("completed (2 segment(s)"))
+            self.assertEqual(lines["L1_H0.01"], "t = 2.400 of 8 s (30 %)")
+            self.assertEqual(lines["L1.5_H0.01"], "not started")
+            self.assertEqual(lines["L2_H0.01"], "failed: body_1 left the tank")
+            self.assertFalse(os.path.exists(os.path.join(folder, "L1.5_H0.01", "out")))
+
     def test_dry_run_writes_case_files_only(self):
         with tempfile.TemporaryDirectory() as folder:
             rc, text = quiet(sweep.main, [folder, "--base", BASE, "--lengths", "0.5", "1.5",
