@@ -40,6 +40,18 @@ InterfaceGeometry::InterfaceGeometry(std::span<const Vec> reference, Real dx,
 }
 
 void InterfaceGeometry::addBody(std::span<const Vec> reference, const SolidBody& body) {
+    const Field<Index> loop = surfaceLoop(reference, body);
+    const std::size_t k0 = loop_.size();
+    segment_.push_back(static_cast<Index>(k0));
+    loop_.insert(loop_.end(), loop.begin(), loop.end());
+    normal_.resize(loop_.size());
+    length_.resize(loop_.size());
+    updateSegment(reference, segment_.size() - 1, loop_.size());
+    assignSurface(reference, body, k0);
+}
+
+Field<Index> InterfaceGeometry::surfaceLoop(std::span<const Vec> reference,
+                                            const SolidBody& body) const {
     const Real dx = dx_;
     const std::span<const Vec> own = reference.subspan(body.begin, body.size());
     CellGrid grid;
@@ -56,6 +68,7 @@ void InterfaceGeometry::addBody(std::span<const Vec> reference, const SolidBody&
     for (const Vec& x : own)
         centroid += x;
     centroid /= static_cast<Real>(own.size());
+    // A surface particle lacks a lattice neighbour along some axis.
     Field<Index> loop; // global particle indices of this body's surface
     for (std::size_t i = body.begin; i < body.end; ++i) {
         bool surface = false;
@@ -88,17 +101,21 @@ void InterfaceGeometry::addBody(std::span<const Vec> reference, const SolidBody&
                              " spacings); Antoci 2007, He 2017 and two-sided dummies need a "
                              "convex body");
     }
-    const std::size_t k0 = loop_.size();
-    segment_.push_back(static_cast<Index>(k0));
-    loop_.insert(loop_.end(), loop.begin(), loop.end());
-    normal_.resize(loop_.size());
-    length_.resize(loop_.size());
-    updateSegment(reference, segment_.size() - 1, loop_.size());
+    return loop;
+}
+
+void InterfaceGeometry::assignSurface(std::span<const Vec> reference, const SolidBody& body,
+                                      std::size_t k0) {
+    const Real dx = dx_;
+    const std::size_t m = loop_.size() - k0;
+    auto d2To = [&](std::size_t i, std::size_t k) {
+        return (reference[i] - reference[static_cast<std::size_t>(loop_[k0 + k])]).squaredNorm();
+    };
+    // Each particle's nearest surface particle of its body, and its depth in lattice layers.
     for (std::size_t i = body.begin; i < body.end; ++i) {
         Real best = std::numeric_limits<Real>::max();
         for (std::size_t k = 0; k < m; ++k) {
-            const Real d2 =
-                (reference[i] - reference[static_cast<std::size_t>(loop[k])]).squaredNorm();
+            const Real d2 = d2To(i, k);
             if (d2 < best) {
                 best = d2;
                 surfaceOf_[i] = static_cast<Index>(k0 + k);
@@ -106,14 +123,14 @@ void InterfaceGeometry::addBody(std::span<const Vec> reference, const SolidBody&
         }
         depth_[i] = static_cast<Index>(std::lround(std::sqrt(best) / dx));
     }
+    // The nearest surface particle on the other side (its normal against the nearest one's).
     for (std::size_t i = body.begin; i < body.end; ++i) {
         const Vec& ni = normal_[static_cast<std::size_t>(surfaceOf_[i])];
         oppositeOf_[i] = surfaceOf_[i];
         Real best = std::numeric_limits<Real>::max();
         for (std::size_t k = 0; k < m; ++k) {
             if (normal_[k0 + k].dot(ni) >= 0.0) continue; // same side
-            const Real d2 =
-                (reference[i] - reference[static_cast<std::size_t>(loop[k])]).squaredNorm();
+            const Real d2 = d2To(i, k);
             if (d2 < best) {
                 best = d2;
                 oppositeOf_[i] = static_cast<Index>(k0 + k);

@@ -57,6 +57,11 @@ class InterfaceGeometry {
 
   private:
     void addBody(std::span<const Vec> reference, const SolidBody& body);
+    /// The body's surface particles (global indices) in order around its centroid; InputError
+    /// unless they form a loop of lattice steps (a convex lattice body).
+    Field<Index> surfaceLoop(std::span<const Vec> reference, const SolidBody& body) const;
+    /// surfaceOf_, depth_ and oppositeOf_ of the body's particles, its loop from loop_[k0].
+    void assignSurface(std::span<const Vec> reference, const SolidBody& body, std::size_t k0);
     /// Normals and lengths of loop segment `segment`, loop positions [segment_[segment], end).
     void updateSegment(std::span<const Vec> position, std::size_t segment, std::size_t end);
     Real dx_ = 0.0;
