@@ -303,12 +303,15 @@ def incident_of(outdir, run, periods, incident):
     return row["incident"], f"right-going wave between x = {x1:g} and {x2:g} m"
 
 
-def theory_per_amplitude(run):
-    """Mid-plate flexure amplitude per unit incident amplitude for the run's plate and wave."""
+def theory_per_amplitude(run, length=None):
+    """Mid-plate flexure amplitude per unit incident amplitude for the run's plate and wave, or
+    for a plate of another `length` in the same water, wave and material."""
     from theory.floating_plate import FloatingPlate, split_rigid_flexure
 
     wave = fa.wave_of(run)
     x0, y0, x1, y1 = fa.plate_box(run)
+    if length is not None:
+        x1 = x0 + length
     E, nu, rho_i = fa.solid_material(run)
     plate = FloatingPlate.ice(x1 - x0, y1 - y0, float(wave["depth"]), E, nu, rho_i,
                               omega=float(wave["omega"]), rho_w=fa.water_density(run),
@@ -387,13 +390,20 @@ def main(argv=None):
     if not rows:
         print("floe_flexure_sweep.py: no finished run to analyse", file=sys.stderr)
         return 1
-    write_outputs(rows, args.outroot)
+    # Linear theory for every length of the sweep, also those with no finished run yet: the
+    # water, wave and material are the sweep's (those of any finished run), the length each.
+    finished = {(r[0], r[1]) for r in rows}
+    first_out = next(out for L, H, _, out in jobs if (L, H) in finished)
+    first = fp.read_run(segments(first_out)[-1])
+    theory = {L: theory_per_amplitude(first, L) for L in sorted({L for L, _, _, _ in jobs})}
+    write_outputs(rows, theory, sorted({H for _, H, _, _ in jobs}), args.outroot)
     return 0
 
 
-def write_outputs(rows, outroot):
+def write_outputs(rows, theory, heights, outroot):
     """rows: (L, H, max flexure, first harmonic, incident amplitude, theory at that amplitude,
-    theory at H/2)."""
+    theory at H/2) of the finished runs; theory: length -> mid-plate flexure amplitude per unit
+    incident amplitude, for every length of the sweep; heights: the sweep's wave heights."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -413,18 +423,26 @@ def write_outputs(rows, outroot):
         for L, H, fm, fh, a, th, thn in rows:
             f.write(f"| {L:g} | {H:g} | {1e3 * a:.3f} | {1e3 * fm:.3f} | {1e3 * fh:.3f} | "
                     f"{1e3 * th:.3f} | {100 * (fh / th - 1):+.1f} % | {1e3 * thn:.3f} |\n")
+        f.write("\nLinear theory, mid-plate flexure amplitude per unit incident amplitude: " +
+                ", ".join(f"L = {L:g} m: {v:.4f}" for L, v in theory.items()) + "\n")
+        done = {(r[0], r[1]) for r in rows}
+        missing = [f"L = {L:g} m, H = {H:g} m" for L in theory for H in heights
+                   if (L, H) not in done]
+        if missing:
+            f.write("\nNot finished: " + "; ".join(missing) + ".\n")
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
-    for i, L in enumerate(sorted({r[0] for r in rows})):
+    hh = np.linspace(0, 1.05 * max(heights), 20)
+    for i, L in enumerate(theory):
+        ax.plot(1e3 * hh, 1e3 * theory[L] * 0.5 * hh, "--", color=f"C{i}", lw=1,
+                label=f"theory at a = H/2, L = {L:g} m")
         sel = sorted((r for r in rows if r[0] == L), key=lambda r: r[1])
+        if not sel:
+            continue
         H = np.array([r[1] for r in sel])
         ax.plot(1e3 * H, [1e3 * r[2] for r in sel], "o", color=f"C{i}",
                 label=f"SPH max, L = {L:g} m")
         ax.plot(1e3 * H, [1e3 * r[5] for r in sel], "x", color=f"C{i}", ms=8,
                 label=f"theory at the measured incident wave, L = {L:g} m")
-        slope = sel[0][6] / sel[0][1]
-        hh = np.linspace(0, 1.05 * H.max(), 20)
-        ax.plot(1e3 * hh, 1e3 * slope * hh, "--", color=f"C{i}", lw=1,
-                label=f"theory at a = H/2, L = {L:g} m")
     ax.set_xlabel("wave height H (piston's nominal) [mm]")
     ax.set_ylabel("maximum mid-plate flexure [mm]")
     ax.legend(fontsize=6)

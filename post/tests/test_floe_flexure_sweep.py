@@ -144,6 +144,11 @@ class Reading(unittest.TestCase):
                 lines = f.read().splitlines()
             self.assertEqual(len(lines), 2)  # the header and the completed run
             self.assertTrue(lines[1].startswith("0.5,0.02,"))
+            # the theory for every length, the unfinished run named
+            with open(os.path.join(folder, "floe_flexure_sweep.md")) as f:
+                table = f.read()
+            self.assertIn("L = 0.5 m: 0.0500, L = 1.5 m: 0.0500", table)
+            self.assertIn("Not finished: L = 1.5 m, H = 0.02 m.", table)
 
     def test_a_segment_killed_before_its_first_snapshot_is_run_again_in_place(self):
         with tempfile.TemporaryDirectory() as folder:
