@@ -30,7 +30,9 @@ cases/floe_flexure does: the plate reflects half the wave and the piston reflect
 the wave reaching the plate is not the piston's), or the Stokes-2 first harmonic of run.json
 (--incident stokes). Theory (post/theory/floating_plate.py, the run's plate, water depth and
 period): the mid-plate flexure amplitude per unit incident amplitude, times the incident
-amplitude; also drawn as the straight line of the nominal wave, theory x H/2.
+amplitude; also drawn as the straight line of the nominal wave, theory x H/2, for every
+length of the sweep (with the water, wave and material of a finished run) whether or not its
+runs have finished.
 
 --dry-run writes the case files and prints the commands without running them; --analyse-only
 skips the runs. Only runs whose last segment completed are analysed (the others are named and
