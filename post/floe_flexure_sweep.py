@@ -323,14 +323,25 @@ def theory_per_amplitude(run, length=None):
     return float(abs(f[200]))
 
 
+def _positive(text):
+    """An integer >= 1 for --jobs and --threads (argparse exits 2 naming the option otherwise)."""
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected a whole number >= 1")
+    return value
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("outroot")
     ap.add_argument("--base", default="cases/floe_flexure/case.ini")
     ap.add_argument("--lengths", nargs="+", type=float, default=[0.5, 1.0, 1.5])
     ap.add_argument("--heights", nargs="+", type=float, default=[0.012732, 0.031831, 0.047746])
-    ap.add_argument("--threads", type=int, default=2, help="threads of each run")
-    ap.add_argument("--jobs", type=int, default=1, help="runs at the same time")
+    ap.add_argument("--threads", type=_positive, default=2, help="threads of each run")
+    ap.add_argument("--jobs", type=_positive, default=1, help="runs at the same time")
     ap.add_argument("--periods", type=int, default=5)
     ap.add_argument("--incident", default="separated:0.4,0.65",
                     help="separated:X1,X2 (default 0.4,0.65) or stokes")

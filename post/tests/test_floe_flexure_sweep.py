@@ -224,6 +224,14 @@ class Reading(unittest.TestCase):
             self.assertEqual(lines["L2_H0.01"], "failed: body_1 left the tank")
             self.assertFalse(os.path.exists(os.path.join(folder, "L1.5_H0.01", "out")))
 
+    def test_jobs_and_threads_below_one_are_refused(self):
+        with tempfile.TemporaryDirectory() as folder:
+            for option, value in (("--jobs", "0"), ("--threads", "-1"), ("--jobs", "two")):
+                rc, text = quiet(sweep.main, [folder, "--base", BASE, option, value, "--dry-run"])
+                self.assertEqual(rc, 2)
+                self.assertIn(f"argument {option}", text)
+                self.assertEqual(os.listdir(folder), [])  # nothing written
+
     def test_dry_run_writes_case_files_only(self):
         with tempfile.TemporaryDirectory() as folder:
             rc, text = quiet(sweep.main, [folder, "--base", BASE, "--lengths", "0.5", "1.5",
