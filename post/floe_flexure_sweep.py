@@ -5,7 +5,7 @@ one scripted sweep of cases/floe_flexure runs, and its figure against linear the
     /usr/bin/python3 post/floe_flexure_sweep.py OUTROOT [--base cases/floe_flexure/case.ini]
         [--lengths 0.5 1.0 1.5] [--heights 0.012732 0.031831 0.047746] [--threads 2]
         [--jobs 1] [--periods 5] [--incident separated:0.4,0.65|stokes] [--floesph build/release/floesph]
-        [--dry-run] [--analyse-only] [--status]
+        [--archive DIR] [--dry-run] [--analyse-only] [--status]
 
 For each plate length L and wave height H it writes OUTROOT/L{L}_H{H}/case.ini from the base
 case: the plate keeps the base plate's left end, thickness and draft and gets length L; the two
@@ -33,6 +33,14 @@ period): the mid-plate flexure amplitude per unit incident amplitude, times the 
 amplitude; also drawn as the straight line of the nominal wave, theory x H/2, for every
 length of the sweep (with the water, wave and material of a finished run) whether or not its
 runs have finished.
+
+--archive DIR (the shipped sweep: docs/data/floe_flexure_sweep) keeps what the analysis of
+each completed run reads (its case.ini, and per segment run.json and probes.csv with the time
+and the case's probes only, about 0.15 MB against the run's 0.9 GB of snapshots) in DIR, and
+takes a run completed there instead of running it again when its case.ini is the one the sweep
+writes now (but for output.dir; an archived run of another case is named and not used). So a
+sweep longer than one sitting, on machines that keep nothing but the repository, goes on
+where the last one stopped: commit DIR after each completed run.
 
 --dry-run writes the case files and prints the commands without running them; --analyse-only
 skips the runs. Only runs whose last segment completed are analysed (the others are named and
@@ -273,6 +281,90 @@ def resume_point(folder):
     return snaps[-1][1] if snaps else None
 
 
+def _same_case(a_text, b_text):
+    """Whether two sweep case texts are the same case but for output.dir (an archived run was
+    made under another OUTROOT)."""
+    def strip(text):
+        return _replace(text, [((a, b), "") for a, b, _ in _key_line(text, "output", "dir")])
+    return strip(a_text) == strip(b_text)
+
+
+def archive_run(case, out, folder):
+    """Copy what the analysis of the completed sweep run `out` reads into `folder`, in the
+    sweep's own layout: case.ini, and per segment run.json and probes.csv with the time column
+    and the case's probes only (not the run's energy and step diagnostics), 9 significant
+    digits. Small enough to keep in the repository (about 0.15 MB per run against its 0.9 GB
+    of snapshots), so a sweep of many sessions keeps what each finished."""
+    with open(case, encoding="utf-8") as f:
+        text = f.read()
+    names = ["t"] + [v.split()[0] for _, _, v in _key_line(text, "probes", "probe")]
+    tmp = folder + ".partial"
+    shutil.rmtree(tmp, ignore_errors=True)
+    os.makedirs(tmp)
+    shutil.copyfile(case, os.path.join(tmp, "case.ini"))
+    for seg in segments(out):
+        target = os.path.join(tmp, os.path.basename(seg))
+        os.makedirs(target)
+        shutil.copyfile(os.path.join(seg, "run.json"), os.path.join(target, "run.json"))
+        probes = fp.read_probes(seg, whole=False)
+        missing = [n for n in names if n not in probes]
+        if missing:
+            raise fa.PostError(f"{seg}/probes.csv has no {', '.join(missing)}")
+        with open(os.path.join(target, "probes.csv"), "w", encoding="utf-8") as f:
+            f.write(",".join(names) + "\n")
+            for row in zip(*(probes[n] for n in names)):
+                f.write(",".join(f"{v:.9g}" for v in row) + "\n")
+    # whole or not at all: a sweep stopped while archiving leaves the old copy
+    shutil.rmtree(folder, ignore_errors=True)
+    os.replace(tmp, folder)
+
+
+def archived_segments(folder, case):
+    """The segment folders (out, out_2, ...) of the completed run archived in `folder` when it
+    is a run of `case` (but for output.dir), else None. An archived run of another case (the
+    base case has changed since) is named and left."""
+    try:
+        with open(os.path.join(folder, "case.ini"), encoding="utf-8") as f:
+            archived = f.read()
+        with open(case, encoding="utf-8") as f:
+            current = f.read()
+        names = os.listdir(folder)
+    except OSError:
+        return None
+    kept = sorted((os.path.join(folder, n) for n in names
+                   if re.fullmatch(r"out(_\d+)?", n) and os.path.isdir(os.path.join(folder, n))),
+                  key=lambda k: int(os.path.basename(k)[4:] or 1))
+    try:
+        if not kept or fp.read_run(kept[-1]).get("status") != "completed":
+            return None
+    except fp.PostError:
+        return None
+    if not _same_case(archived, current):
+        print(f"floe_flexure_sweep.py: {folder} is a run of another case (the base case has "
+              "changed since it was archived); not used", file=sys.stderr)
+        return None
+    return kept
+
+
+def restore_run(folder, case, out):
+    """Put the completed run archived in `folder` in place of the sweep run `out` when that is
+    not completed itself; True when done."""
+    kept = archived_segments(folder, case)
+    if kept is None:
+        return False
+    folders = segments(out)
+    try:
+        if fp.read_run(folders[-1]).get("status") == "completed":
+            return False
+    except fp.PostError:
+        pass
+    for seg in folders:
+        shutil.rmtree(seg, ignore_errors=True)
+    for k in kept:
+        shutil.copytree(k, os.path.join(os.path.dirname(out), os.path.basename(k)))
+    return True
+
+
 def mid_flexure(outdir, periods):
     """(max |flexure_mid|, first-harmonic amplitude) over the last `periods` wave periods."""
     run = fp.read_run(outdir)
@@ -350,6 +442,10 @@ def main(argv=None):
     ap.add_argument("--analyse-only", action="store_true")
     ap.add_argument("--status", action="store_true",
                     help="print how far each run has got, and run nothing")
+    ap.add_argument("--archive", metavar="DIR",
+                    help="keep the completed runs' probes and reports in DIR and take runs "
+                         "completed there instead of running them (e.g. "
+                         "docs/data/floe_flexure_sweep)")
     args = ap.parse_args(argv)
     try:
         with open(args.base, encoding="utf-8") as f:
@@ -367,9 +463,20 @@ def main(argv=None):
         print(f"floe_flexure_sweep.py: {e}", file=sys.stderr)
         return 2
     if args.status:
+        # no restoring here: a sweep may be running on these folders
         for L, H, case, out in jobs:
-            print(f"{run_name(L, H)}: {status_of(case, out)}")
+            line = f"{run_name(L, H)}: {status_of(case, out)}"
+            if args.archive and archived_segments(os.path.join(args.archive, run_name(L, H)),
+                                                  case):
+                line += f"; completed in {args.archive}"
+            print(line)
         return 0
+    restored = set()
+    if args.archive:
+        for L, H, case, out in jobs:
+            if restore_run(os.path.join(args.archive, run_name(L, H)), case, out):
+                restored.add((L, H))
+                print(f"{run_name(L, H)}: taken from {args.archive}", flush=True)
     commands = []
     for L, H, case, out in jobs:
         cmd = next_run(case, out, args.floesph, args.threads)
@@ -398,6 +505,8 @@ def main(argv=None):
             a_inc, _ = incident_of(last, run, args.periods, args.incident)
             per_a = theory_per_amplitude(run)
             rows.append((L, H, fmax, famp, a_inc, per_a * a_inc, per_a * 0.5 * H))
+            if args.archive and (L, H) not in restored:
+                archive_run(case, out, os.path.join(args.archive, run_name(L, H)))
         except (fa.PostError, OSError, KeyError, ValueError) as e:
             print(f"floe_flexure_sweep.py: {out}: {e}", file=sys.stderr)
     if not rows:

@@ -54,9 +54,10 @@ def read_probes(path, whole=True):
     "resumed_from") holds only the probes from the time it resumed at: with whole=True the
     probes of the runs it continues are joined in front of them, each up to the time the next
     one resumed from, so a run interrupted and continued reads as one run. A run it continues
-    is looked for where the snapshot was, then beside this folder under the same name (a tree
-    of output folders moved whole); when it is not found the probes start where this run
-    resumed, with a warning. PostError when the joined runs have different probe columns."""
+    is looked for beside this folder under the name of the folder the snapshot was in (a
+    tree of output folders copied or moved whole), then where the snapshot was; when it is
+    not found the probes start where this run resumed, with a warning. PostError when the
+    joined runs have different probe columns."""
     if os.path.isdir(path):
         path = os.path.join(path, "probes.csv")
     probes = _read_probe_file(path)
@@ -92,7 +93,10 @@ def _resumed_from(folder):
     except (OSError, ValueError, AttributeError, KeyError, TypeError):
         return None
     recorded = os.path.dirname(snapshot)
-    for candidate in (recorded, os.path.join(os.path.dirname(folder), os.path.basename(recorded))):
+    # Beside this folder first: in a tree of output folders copied or moved whole (a sweep's
+    # archive in the repository) the run it continues is the copy beside it, also while the
+    # folder the snapshot was written to still exists.
+    for candidate in (os.path.join(os.path.dirname(folder), os.path.basename(recorded)), recorded):
         if os.path.isfile(os.path.join(candidate, "probes.csv")):
             return candidate, t
     return None, t

@@ -224,6 +224,64 @@ class Reading(unittest.TestCase):
             self.assertEqual(lines["L2_H0.01"], "failed: body_1 left the tank")
             self.assertFalse(os.path.exists(os.path.join(folder, "L1.5_H0.01", "out")))
 
+    def test_archived_runs_are_kept_small_and_taken_instead_of_running_again(self):
+        with tempfile.TemporaryDirectory() as folder:
+            wave = syn.wave_report(period=0.8, height=0.02)
+            names = ["surge", "heave", "pitch", "flexure_mid", "tension_left", "tension_right",
+                     "eta_a", "eta_b"]
+            first, archive = os.path.join(folder, "first"), os.path.join(folder, "archive")
+            out = os.path.join(first, "L0.5_H0.02", "out")
+            # a run interrupted at t = 4 s and continued from its snapshot into out_2
+            for seg, t, status in ((out, np.arange(0, 4.0, 0.005), "interrupted"),
+                                   (out + "_2", np.arange(4.0, 8.0, 0.005), "completed")):
+                syn.write_run(seg, {}, wave, status=status)
+                probes = {"t": t, "E_fluid_kin": np.ones_like(t)}
+                probes.update({n: 1e-3 * (i + 1) * np.cos(wave["omega"] * t + 0.1)
+                               for i, n in enumerate(names)})
+                syn.write_probes(seg, probes)
+            with open(os.path.join(out + "_2", "run.json")) as f:
+                report = json.load(f)
+            report["resumed_from"] = {"snapshot": os.path.join(out, "snap_000040.h5"),
+                                      "time": 4.0}
+            with open(os.path.join(out + "_2", "run.json"), "w") as f:
+                json.dump(report, f)
+            args = ["--base", BASE, "--lengths", "0.5", "--heights", "0.02", "--incident",
+                    "stokes", "--archive", archive]
+            with unittest.mock.patch.object(sweep, "theory_per_amplitude", return_value=0.05):
+                rc, _ = quiet(sweep.main, [first, "--analyse-only", *args])
+            self.assertEqual(rc, 0)
+            kept = os.path.join(archive, "L0.5_H0.02")
+            self.assertEqual(sorted(os.listdir(kept)), ["case.ini", "out", "out_2"])
+            with open(os.path.join(kept, "out_2", "probes.csv")) as f:
+                header = f.readline().strip().split(",")
+            self.assertEqual(header, ["t", *names])  # the diagnostics are left out
+            # a new OUTROOT: the archived run is taken, nothing runs, the same figures come out
+            second = os.path.join(folder, "second")
+            log, fake = fake_floesph(folder, '"$@"')
+            with unittest.mock.patch.object(sweep, "theory_per_amplitude", return_value=0.05):
+                rc, text = quiet(sweep.main, [second, "--floesph", fake, *args])
+            self.assertEqual(rc, 0)
+            self.assertIn("L0.5_H0.02: taken from", text)
+            self.assertFalse(os.path.exists(log))
+            with open(os.path.join(first, "floe_flexure_sweep.csv")) as f:
+                expected = f.read()
+            with open(os.path.join(second, "floe_flexure_sweep.csv")) as f:
+                self.assertEqual(f.read(), expected)
+            # --status names the archived run and restores nothing (a sweep may be running)
+            third = os.path.join(folder, "third")
+            rc, text = quiet(sweep.main, [third, "--status", *args])
+            self.assertIn("not started; completed in", text)
+            self.assertFalse(os.path.exists(os.path.join(third, "L0.5_H0.02", "out")))
+            # an archived run of another case (the base changed since) is not used
+            with open(os.path.join(kept, "case.ini")) as f:
+                changed = f.read().replace("E = 500e6", "E = 400e6")
+            with open(os.path.join(kept, "case.ini"), "w") as f:
+                f.write(changed)
+            rc, text = quiet(sweep.main, [third, "--floesph", fake, *args])
+            self.assertIn("is a run of another case", text)
+            with open(log) as f:
+                self.assertEqual(len(f.read().splitlines()), 1)  # run again
+
     def test_jobs_and_threads_below_one_are_refused(self):
         with tempfile.TemporaryDirectory() as folder:
             for option, value in (("--jobs", "0"), ("--threads", "-1"), ("--jobs", "two")):
