@@ -289,11 +289,12 @@ def _same_case(a_text, b_text):
     return strip(a_text) == strip(b_text)
 
 
-def archive_run(case, out, folder):
+def archive_run(case, out, folder, gauges=None):
     """Copy what the analysis of the completed sweep run `out` reads into `folder`, in the
-    sweep's own layout: case.ini, and per segment run.json and probes.csv with the time column
+    sweep's own layout: case.ini, and per segment run.json, probes.csv with the time column
     and the case's probes only (not the run's energy and step diagnostics), 9 significant
-    digits. Small enough to keep in the repository (about 0.15 MB per run against its 0.9 GB
+    digits, and with `gauges` (X1, X2) the free-surface elevations there at every snapshot
+    (post/incident_wave.py's snapshot_gauges.csv, what its separation reads). Small enough to keep in the repository (about 0.15 MB per run against its 0.9 GB
     of snapshots), so a sweep of many sessions keeps what each finished."""
     with open(case, encoding="utf-8") as f:
         text = f.read()
@@ -314,6 +315,11 @@ def archive_run(case, out, folder):
             f.write(",".join(names) + "\n")
             for row in zip(*(probes[n] for n in names)):
                 f.write(",".join(f"{v:.9g}" for v in row) + "\n")
+        if gauges is not None and fp.list_snapshots(seg):
+            import incident_wave
+
+            incident_wave.write_gauge_record(seg, gauges,
+                                             os.path.join(target, incident_wave.GAUGE_RECORD))
     # whole or not at all: a sweep stopped while archiving leaves the old copy
     shutil.rmtree(folder, ignore_errors=True)
     os.replace(tmp, folder)
@@ -380,6 +386,19 @@ def mid_flexure(outdir, periods):
     return float(np.max(np.abs(f - fit["mean"]))), float(fit["amplitude"]), run
 
 
+def incident_gauges(incident):
+    """(X1, X2) of --incident separated:X1,X2, or None for stokes."""
+    if not incident.startswith("separated:"):
+        return None
+    try:
+        gauges = tuple(sorted(float(v) for v in incident.split(":", 1)[1].split(",")))
+    except ValueError:
+        gauges = ()
+    if len(gauges) != 2:
+        raise fa.PostError(f"--incident {incident}: expected separated:X1,X2")
+    return gauges
+
+
 def incident_of(outdir, run, periods, incident):
     """(amplitude, description) of the wave reaching the plate over the last `periods` periods:
     incident = "stokes" (run.json's stokes_a1) or "separated:X1,X2" (post/incident_wave.py)."""
@@ -389,10 +408,7 @@ def incident_of(outdir, run, periods, incident):
         raise fa.PostError(f"--incident {incident}: expected stokes or separated:X1,X2")
     import incident_wave
 
-    try:
-        x1, x2 = sorted(float(v) for v in incident.split(":", 1)[1].split(","))
-    except ValueError as e:
-        raise fa.PostError(f"--incident {incident}: expected separated:X1,X2") from e
+    x1, x2 = incident_gauges(incident)
     row = incident_wave.separate(outdir, x1, x2, periods)["rows"][0]
     return row["incident"], f"right-going wave between x = {x1:g} and {x2:g} m"
 
@@ -494,6 +510,11 @@ def main(argv=None):
     for L, H, case, out in jobs:
         try:
             last = segments(out)[-1]
+            if not os.path.isfile(os.path.join(last, "run.json")):
+                # floesph writes run.json when a run ends: this one is running or not started
+                print(f"floe_flexure_sweep.py: {out}: not finished (no run.json yet); left out",
+                      file=sys.stderr)
+                continue
             report = fp.read_run(last)
             if report.get("status") != "completed":
                 # the last periods of a run cut short are not the steady periods asked for
@@ -506,7 +527,8 @@ def main(argv=None):
             per_a = theory_per_amplitude(run)
             rows.append((L, H, fmax, famp, a_inc, per_a * a_inc, per_a * 0.5 * H))
             if args.archive and (L, H) not in restored:
-                archive_run(case, out, os.path.join(args.archive, run_name(L, H)))
+                archive_run(case, out, os.path.join(args.archive, run_name(L, H)),
+                            incident_gauges(args.incident))
         except (fa.PostError, OSError, KeyError, ValueError) as e:
             print(f"floe_flexure_sweep.py: {out}: {e}", file=sys.stderr)
     if not rows:

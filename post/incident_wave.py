@@ -12,6 +12,9 @@ per unit incident amplitude applies to the right-going wave at the floe, whateve
 script measures that wave. (Upstream of the floe the elevation is the sum of the right- and
 left-going waves, so one gauge cannot give it.)
 
+A run whose snapshots are not kept is read from its snapshot_gauges.csv (the elevations at the
+gauges at every snapshot, written by write_gauge_record; the Fig. 20 sweep's archive keeps it).
+
 How: at each snapshot in the window the free-surface elevation at x = X1 and X2 is found as the
 level where the fluid's kernel sum sum_j V_j W(|x - x_j|) falls to 1/2, searched down the column
 of particles within the kernel's support (as the simulator's `elevation` probes do,
@@ -123,6 +126,34 @@ def elevation_series(outdir, xs, t0, t1):
     return np.array(times), np.array(rows)
 
 
+GAUGE_RECORD = "snapshot_gauges.csv"
+
+
+def write_gauge_record(outdir, xs, target):
+    """The free-surface elevation at each x in `xs` at every snapshot of `outdir`, as
+    elevation_series finds it, into the CSV `target` (columns t, eta@X...): what separate()
+    reads of a run whose snapshots are not kept (the Fig. 20 sweep's archive)."""
+    times, eta = elevation_series(outdir, xs, -math.inf, math.inf)
+    with open(target, "w", encoding="utf-8") as f:
+        f.write(",".join(["t"] + [f"eta@{x:.9g}" for x in xs]) + "\n")
+        for t, row in zip(times, eta):
+            f.write(",".join(f"{v:.17g}" for v in (t, *row)) + "\n")
+
+
+def read_gauge_record(outdir, xs):
+    """(times, elevations (n, len(xs))) from outdir's GAUGE_RECORD, or None when it has none or
+    none at every x in `xs`."""
+    path = os.path.join(outdir, GAUGE_RECORD)
+    if not os.path.isfile(path):
+        return None
+    record = fp.read_probes(path, whole=False)
+    columns = {round(float(n[4:]), 9): n for n in record if n.startswith("eta@")}
+    names = [columns.get(round(x, 9)) for x in xs]
+    if None in names:
+        return None
+    return record["t"], np.column_stack([record[n] for n in names])
+
+
 def separate(outdir, x1, x2, periods=5, t_end=None, window=None):
     """Incident and reflected first-harmonic amplitudes between the gauges x1 < x2 over the last
     `periods` wave periods before t_end (default: the last snapshot), and, if `window` is given,
@@ -136,11 +167,17 @@ def separate(outdir, x1, x2, periods=5, t_end=None, window=None):
         raise fa.PostError(f"gauge spacing {D:.4g} m is {D / lam:.3g} wavelengths: use "
                            f"0.05 to 0.45 (lambda = {lam:.4g} m)")
     snaps = fp.list_snapshots(outdir)
-    if not snaps:
-        raise fa.PostError(f"no snapshots in {outdir}")
-    t_all = np.array([t for t, _ in snaps])
+    record = None if snaps else read_gauge_record(outdir, (x1, x2))
+    if not snaps and record is None:
+        raise fa.PostError(f"no snapshots in {outdir} (nor a {GAUGE_RECORD} at x = {x1:g} "
+                           f"and {x2:g})")
+    t_all = np.array([t for t, _ in snaps]) if snaps else record[0]
     t0, t1, _ = fa.last_periods(t_all, T, periods, t_end)
-    times, eta = elevation_series(outdir, (x1, x2), t0, t1)
+    if snaps:
+        times, eta = elevation_series(outdir, (x1, x2), t0, t1)
+    else:
+        m = (record[0] >= t0 - 1e-9) & (record[0] <= t1 + 1e-9)
+        times, eta = record[0][m], record[1][m]
     if np.any(~np.isfinite(eta)):
         raise fa.PostError("no free surface found at a gauge in some snapshot")
     if (len(times) - 1) / periods < 4:

@@ -110,6 +110,29 @@ class Separation(unittest.TestCase):
             self.assertAlmostEqual(a, 0.006, delta=0.03 * 0.006)
             self.assertIn("Goda", src)
 
+    def test_a_run_without_snapshots_is_read_from_its_gauge_record(self):
+        import shutil
+
+        with tempfile.TemporaryDirectory() as folder:
+            run, kept = os.path.join(folder, "run"), os.path.join(folder, "kept")
+            os.makedirs(run)
+            wave = self.make_run(run, 0.006, 0.0033, 0.7)
+            x2 = 0.6 + 0.25 * wave["wavelength"]
+            os.makedirs(kept)
+            shutil.copyfile(os.path.join(run, "run.json"), os.path.join(kept, "run.json"))
+            incident_wave.write_gauge_record(run, (0.6, x2),
+                                             os.path.join(kept, incident_wave.GAUGE_RECORD))
+            a = incident_wave.separate(run, 0.6, x2, periods=4, window=2)["rows"]
+            b = incident_wave.separate(kept, 0.6, x2, periods=4, window=2)["rows"]
+            self.assertEqual(len(a), len(b))
+            for ra, rb in zip(a, b):
+                self.assertEqual((ra["t0"], ra["t1"]), (rb["t0"], rb["t1"]))
+                self.assertAlmostEqual(ra["incident"], rb["incident"], delta=1e-12)
+                self.assertAlmostEqual(ra["reflected"], rb["reflected"], delta=1e-12)
+            # other gauges than those recorded: refused, naming the record
+            with self.assertRaisesRegex(Exception, "snapshot_gauges.csv at x = 0.5"):
+                incident_wave.separate(kept, 0.5, x2, periods=4)
+
     def test_spacing_near_half_a_wavelength_is_refused(self):
         with tempfile.TemporaryDirectory() as folder:
             wave = self.make_run(folder, 0.006, 0.0, 0.0, n_snap=5)
