@@ -487,11 +487,9 @@ def main(argv=None):
                 line += f"; completed in {args.archive}"
             print(line)
         return 0
-    restored = set()
     if args.archive:
         for L, H, case, out in jobs:
             if restore_run(os.path.join(args.archive, run_name(L, H)), case, out):
-                restored.add((L, H))
                 print(f"{run_name(L, H)}: taken from {args.archive}", flush=True)
     commands = []
     for L, H, case, out in jobs:
@@ -526,7 +524,10 @@ def main(argv=None):
             a_inc, _ = incident_of(last, run, args.periods, args.incident)
             per_a = theory_per_amplitude(run)
             rows.append((L, H, fmax, famp, a_inc, per_a * a_inc, per_a * 0.5 * H))
-            if args.archive and (L, H) not in restored:
+            # a run the archive holds already (restored from it, or kept by an earlier
+            # analysis) is left as it is there: its copy here may lack the snapshots
+            if args.archive and archived_segments(os.path.join(args.archive, run_name(L, H)),
+                                                  case) is None:
                 archive_run(case, out, os.path.join(args.archive, run_name(L, H)),
                             incident_gauges(args.incident))
         except (fa.PostError, OSError, KeyError, ValueError) as e:
@@ -574,22 +575,33 @@ def write_outputs(rows, theory, heights, outroot):
                    if (L, H) not in done]
         if missing:
             f.write("\nNot finished: " + "; ".join(missing) + ".\n")
-    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    # One panel per length, each on its own scale: the theory's mid-plate response per unit
+    # amplitude spans a factor of 100 from the 0.5 m plate to the 1.5 m plate.
+    lengths = list(theory)
+    fig, axes = plt.subplots(1, len(lengths), figsize=(3.2 * len(lengths) + 0.6, 3.6),
+                             squeeze=False)
     hh = np.linspace(0, 1.05 * max(heights), 20)
-    for i, L in enumerate(theory):
-        ax.plot(1e3 * hh, 1e3 * theory[L] * 0.5 * hh, "--", color=f"C{i}", lw=1,
-                label=f"theory at a = H/2, L = {L:g} m")
+    for i, (ax, L) in enumerate(zip(axes[0], lengths)):
+        ax.plot(1e3 * hh, 1e3 * theory[L] * 0.5 * hh, "--", color="0.4", lw=1,
+                label="linear theory at a = H/2")
         sel = sorted((r for r in rows if r[0] == L), key=lambda r: r[1])
-        if not sel:
-            continue
-        H = np.array([r[1] for r in sel])
-        ax.plot(1e3 * H, [1e3 * r[2] for r in sel], "o", color=f"C{i}",
-                label=f"SPH max, L = {L:g} m")
-        ax.plot(1e3 * H, [1e3 * r[5] for r in sel], "x", color=f"C{i}", ms=8,
-                label=f"theory at the measured incident wave, L = {L:g} m")
-    ax.set_xlabel("wave height H (piston's nominal) [mm]")
-    ax.set_ylabel("maximum mid-plate flexure [mm]")
-    ax.legend(fontsize=6)
+        if sel:
+            H = 1e3 * np.array([r[1] for r in sel])
+            ax.plot(H, [1e3 * r[5] for r in sel], "x", color="k", ms=8,
+                    label="linear theory at the measured incident a")
+            ax.plot(H, [1e3 * r[3] for r in sel], "s", color=f"C{i}", mfc="none",
+                    label="SPH first harmonic")
+            ax.plot(H, [1e3 * r[2] for r in sel], "o", color=f"C{i}", label="SPH maximum")
+        else:
+            ax.text(0.5, 0.5, "no run finished", transform=ax.transAxes, ha="center",
+                    color="0.4")
+        ax.set_title(f"L = {L:g} m", fontsize=10)
+        ax.set_xlabel("wave height H (piston's nominal) [mm]")
+        ax.set_xlim(0, 1e3 * hh[-1])
+        ax.set_ylim(bottom=0)
+        if i == 0:
+            ax.set_ylabel("mid-plate flexure [mm]")
+        ax.legend(fontsize=6, loc="upper left")
     fig.tight_layout()
     fig.savefig(os.path.join(outroot, "floe_flexure_sweep.png"), dpi=130)
     plt.close(fig)

@@ -267,6 +267,12 @@ class Reading(unittest.TestCase):
                 expected = f.read()
             with open(os.path.join(second, "floe_flexure_sweep.csv")) as f:
                 self.assertEqual(f.read(), expected)
+            # ... and the archive keeps the first copy, also when the second is analysed
+            # again (the copy has no snapshots to keep)
+            with unittest.mock.patch.object(sweep, "theory_per_amplitude", return_value=0.05):
+                rc, text = quiet(sweep.main, [second, "--analyse-only", *args])
+            with open(os.path.join(kept, "case.ini")) as f:
+                self.assertIn(f"dir = {out}\n", f.read())
             # --status names the archived run and restores nothing (a sweep may be running)
             third = os.path.join(folder, "third")
             rc, text = quiet(sweep.main, [third, "--status", *args])
