@@ -35,8 +35,9 @@ length of the sweep (with the water, wave and material of a finished run) whethe
 runs have finished.
 
 --archive DIR (the shipped sweep: docs/data/floe_flexure_sweep) keeps what the analysis of
-each completed run reads (its case.ini, and per segment run.json and probes.csv with the time
-and the case's probes only, about 0.15 MB against the run's 0.9 GB of snapshots) in DIR, and
+each completed run reads (its case.ini, and per segment run.json, probes.csv with the time
+and the case's probes only, and the free-surface elevations at the --incident gauges at every
+snapshot; about 0.2 MB against the run's 0.9 GB of snapshots) in DIR, and
 takes a run completed there instead of running it again when its case.ini is the one the sweep
 writes now (but for output.dir; an archived run of another case is named and not used). So a
 sweep longer than one sitting, on machines that keep nothing but the repository, goes on
@@ -294,8 +295,9 @@ def archive_run(case, out, folder, gauges=None):
     sweep's own layout: case.ini, and per segment run.json, probes.csv with the time column
     and the case's probes only (not the run's energy and step diagnostics), 9 significant
     digits, and with `gauges` (X1, X2) the free-surface elevations there at every snapshot
-    (post/incident_wave.py's snapshot_gauges.csv, what its separation reads). Small enough to keep in the repository (about 0.15 MB per run against its 0.9 GB
-    of snapshots), so a sweep of many sessions keeps what each finished."""
+    (post/incident_wave.py's snapshot_gauges.csv, what its separation reads). Small enough to
+    keep in the repository (about 0.2 MB per run against its 0.9 GB of snapshots), so a sweep
+    of many sessions keeps what each finished."""
     with open(case, encoding="utf-8") as f:
         text = f.read()
     names = ["t"] + [v.split()[0] for _, _, v in _key_line(text, "probes", "probe")]
