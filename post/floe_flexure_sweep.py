@@ -336,12 +336,9 @@ def archived_segments(folder, case):
             archived = f.read()
         with open(case, encoding="utf-8") as f:
             current = f.read()
-        names = os.listdir(folder)
     except OSError:
         return None
-    kept = sorted((os.path.join(folder, n) for n in names
-                   if re.fullmatch(r"out(_\d+)?", n) and os.path.isdir(os.path.join(folder, n))),
-                  key=lambda k: int(os.path.basename(k)[4:] or 1))
+    kept = [k for k in segments(os.path.join(folder, "out")) if os.path.isdir(k)]
     try:
         if not kept or fp.read_run(kept[-1]).get("status") != "completed":
             return None
