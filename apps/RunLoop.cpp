@@ -3,6 +3,7 @@
 #include "apps/Interrupt.hpp"
 #include "apps/RestartState.hpp"
 #include "apps/Simulation.hpp"
+#include "apps/SourceId.hpp"
 #include "apps/io/OutputError.hpp"
 #include "core/Error.hpp"
 
@@ -34,6 +35,7 @@ RunLoop::RunLoop(Simulation& sim, const fs::path& caseFile, const CaseConfig& co
       outDir_(sim.settings().outDir), probeInterval_(sim.settings().probeInterval),
       clock_(startClock(sim)), progress_(sim.settings().tEnd, options.progress ? stderr : nullptr) {
     report_.set("version", std::string(FLOESPH_VERSION));
+    report_.set("source", std::string(sourceId()));
     report_.set("case_file", fs::absolute(caseFile).string());
     report_.set("case", config.flattened());
     sim_.describe(report_, threads_);

@@ -5,6 +5,7 @@
 #include "apps/CaseSchema.hpp"
 #include "apps/Compare.hpp"
 #include "apps/Run.hpp"
+#include "apps/SourceId.hpp"
 #include "apps/io/OutputError.hpp"
 #include "core/Error.hpp"
 
@@ -55,7 +56,7 @@ int main(int argc, char** argv) {
         return args.empty() ? 2 : 0;
     }
     if (args[0] == "--version" || args[0] == "version") {
-        std::cout << "floesph " << FLOESPH_VERSION << "\n";
+        std::cout << "floesph " << FLOESPH_VERSION << " (source " << floe::app::sourceId() << ")\n";
         return 0;
     }
     if (args[0] == "keys") {

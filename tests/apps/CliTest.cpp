@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -156,4 +157,24 @@ TEST(Cli, RunsReproduceWhateverTheThreadCount) {
     const std::string a = slurp(tmp.path() / "one" / "probes.csv");
     EXPECT_GT(lineCount(a), 10u);
     EXPECT_EQ(a, slurp(tmp.path() / "two" / "probes.csv"));
+}
+
+TEST(Cli, RunReportAndVersionNameTheSourceCommit) {
+    // run.json's "source" is the commit the binary was built from (12 hex digits, "-dirty"
+    // when tracked files differed), or "unknown" outside a git checkout; --version says the same.
+    floe::test::TempDir tmp;
+    const fs::path out = tmp.path() / "out";
+    const auto f = writeCase(tmp.path(), tinyCase(out));
+    ASSERT_EQ(run("run " + f.string() + " --no-progress").code, 0);
+    std::ifstream json(out / "run.json");
+    std::stringstream js;
+    js << json.rdbuf();
+    std::smatch m;
+    const std::string text = js.str();
+    ASSERT_TRUE(std::regex_search(text, m,
+                                  std::regex("\"source\": \"([0-9a-f]{12}(-dirty)?|unknown)\"")))
+        << text;
+    const Result v = run("--version");
+    EXPECT_EQ(v.code, 0);
+    EXPECT_NE(v.output.find("(source " + m[1].str() + ")"), std::string::npos) << v.output;
 }
