@@ -158,6 +158,12 @@ const std::vector<KeySpec>& caseSchema() {
          "coupled mode: relaxation factor w in (0, 1] of the solid acceleration the fluid sees in "
          "the Adami pressure of the ice layer, a* <- w a + (1 - w) a* (default 0.2; 1 = Z19 as "
          "written, which is unstable for light thin solids; see coupling/CoupledStepper.hpp)"},
+        {"coupling.cfl", false,
+         "coupled mode: added-mass step factor C_c in [0, 1]: the coupled step is also kept to "
+         "C_c sqrt(m_s/(rho_f h_f)) h_f/(c_f + v_max), m_s the lightest plate's density times "
+         "thickness, below which the staggered coupling of a light solid stays stable (it was "
+         "seen to diverge from C_c = 0.26-0.33; docs/PERFORMANCE.md). 0 (default): the fluid's "
+         "step alone. With it, fluid.cfl can be raised up to the fluid's own limit"},
         {"coupling.two_sided_dummies", false,
          "coupled mode: true gives each ice dummy a front and a back pressure, each from the "
          "fluid on its own side, so fluid on one face of a solid thinner than the fluid kernel's "

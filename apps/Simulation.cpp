@@ -164,6 +164,7 @@ void Simulation::assemble(FluidSetup& fluid, SolidSetup& solid) {
         coupling_ = std::make_unique<CoupledStepper>(*fluid_, *solid_, std::move(pendingScheme_),
                                                      relaxation_, twoSided_, bodies_);
         coupling_->setExternalLoads(&loads_.loads);
+        if (massPerArea_ > 0.0) coupling_->setAddedMassLimit(couplingCfl_, massPerArea_);
     }
     fluidSetup_ = std::move(fluid);
 }
@@ -180,6 +181,30 @@ void Simulation::buildCoupling(const CaseConfig& c, FluidSetup& fluid, SolidSetu
     relaxation_ = c.real("coupling.acceleration_relaxation", relaxation_, 1e-3, 1.0,
                          "a relaxation factor in (0, 1] (1: Z19 as written)");
     twoSided_ = c.boolean("coupling.two_sided_dummies", twoSided_);
+    couplingCfl_ = c.real("coupling.cfl", couplingCfl_, 0.0, 1.0,
+                          "a factor in [0, 1] (0: no added-mass limit on the step)");
+    // The interface's mass per unit area, for the added-mass limit: a plate's density times
+    // its thickness (its shorter side); the lightest plate sets it.
+    massPerArea_ = 0.0;
+    for (const floe::Box& p : solid.plates) {
+        const Real side = (p.hi - p.lo).minCoeff();
+        const Real m = solid.material.referenceDensity() * side;
+        if (massPerArea_ == 0.0 || m < massPerArea_) massPerArea_ = m;
+    }
+    if (massPerArea_ > 0.0) {
+        const Real hf = fluid.params.kappa * fluid.params.dx;
+        const Real root = std::sqrt(fluid.params.rho0 * hf / massPerArea_);
+        Real number = fluid.params.cfl * root;
+        if (couplingCfl_ > 0.0) number = std::min(number, couplingCfl_);
+        if (number > 0.3) {
+            std::ostringstream w;
+            w << "the coupled step's added-mass number is " << number << " (fluid.cfl = "
+              << fluid.params.cfl << ", the lightest plate " << massPerArea_
+              << " kg/m^2 per unit area): the staggered coupling was seen to diverge from "
+                 "0.26-0.33; lower fluid.cfl or set coupling.cfl = 0.2 (docs/PERFORMANCE.md)";
+            warnings_.push_back(w.str());
+        }
+    }
     // The interface geometry (side normals, Antoci's and He's surface) is checked here so that
     // a body it cannot describe is a bad input, not a failure after output began.
     if (twoSided_ || scheme->info().needsSurface) {
@@ -318,6 +343,11 @@ void Simulation::describe(io::RunReport& r, int threads) const {
         r.set("scheme_conserves_momentum", scheme_.conservesMomentum);
         r.set("acceleration_relaxation", relaxation_);
         r.set("two_sided_dummies", twoSided_);
+        r.set("coupling_cfl", couplingCfl_);
+        r.set("interface_mass_per_area", massPerArea_);
+        // ω_c Δt at the fluid's own step factor (CoupledStepper::setAddedMassLimit).
+        r.set("added_mass_number",
+              coupling_->addedMassNumber(fluid_->parameters().cfl * fluid_->acousticTimeScale()));
     }
     r.set("fluid_particles", static_cast<long long>(fluid_ ? fluid_->particles().size() : 0));
     r.set("solid_particles", static_cast<long long>(solid_ ? solid_->particles().size() : 0));

@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -108,6 +109,33 @@ void CoupledStepper::restore(const Carried& c, Real t) {
     meanVelocity_ = c.meanVelocity;
     meanAcceleration_ = c.meanAcceleration;
     clock_ = SubCycleClock(t);
+}
+
+void CoupledStepper::setAddedMassLimit(Real factor, Real massPerArea) {
+    if (!(factor >= 0.0) || !std::isfinite(factor) || !(massPerArea > 0.0) ||
+        !std::isfinite(massPerArea))
+        throw InputError("coupled stepper: added-mass factor " + std::to_string(factor) +
+                         " must be >= 0 and the interface mass per area " +
+                         std::to_string(massPerArea) + " kg/m^2 positive");
+    addedMassFactor_ = factor;
+    massPerArea_ = massPerArea;
+}
+
+Real CoupledStepper::addedMassNumber(Real dt) const {
+    if (!(massPerArea_ > 0.0)) return 0.0;
+    const Real hf = fluid_.kernel().h();
+    return dt / fluid_.acousticTimeScale() *
+           std::sqrt(fluid_.parameters().rho0 * hf / massPerArea_);
+}
+
+Real CoupledStepper::stableTimeStep() const {
+    const Real dt = fluid_.stableTimeStep();
+    if (!(addedMassFactor_ > 0.0)) return dt;
+    const Real hf = fluid_.kernel().h();
+    const Real limit = addedMassFactor_ *
+                       std::sqrt(massPerArea_ / (fluid_.parameters().rho0 * hf)) *
+                       fluid_.acousticTimeScale();
+    return std::min(dt, limit);
 }
 
 CoupledStepReport CoupledStepper::step(Real dt) {

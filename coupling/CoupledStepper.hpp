@@ -89,8 +89,21 @@ class CoupledStepper {
     /// The sub-cycle clock starts again at t (it counts this run's steps).
     void restore(const Carried& c, Real t);
 
-    /// The fluid's stable step (the solid is sub-cycled within it).
-    Real stableTimeStep() const { return fluid_.stableTimeStep(); }
+    /// The added-mass limit of this explicit coupling (docs/PERFORMANCE.md, "The coupled step's
+    /// added-mass limit"): the fluid's pressure answers the ice layer's motion within one step,
+    /// so a light solid of mass m_s per unit interface area on fluid of density ρ_f is an
+    /// oscillator of frequency ω_c ~ c_f √(ρ_f / (m_s h_f)), and the staggered step diverges once
+    /// ω_c Δt = (Δt (c_f + v_max)/h_f) √(ρ_f h_f / m_s) exceeds about 0.25–0.29 (measured on
+    /// four setups). With `factor` C_c > 0 the coupled step is also kept to
+    /// C_c √(m_s / (ρ_f h_f)) h_f/(c_f + v_max); 0 (the default) leaves the fluid's step alone.
+    void setAddedMassLimit(Real factor, Real massPerArea);
+    /// ω_c Δt of a step Δt by the formula above (the added-mass number).
+    Real addedMassNumber(Real dt) const;
+    Real interfaceMassPerArea() const { return massPerArea_; }
+
+    /// The fluid's stable step (the solid is sub-cycled within it), and the added-mass limit
+    /// when one is set.
+    Real stableTimeStep() const;
     int subStepsFor(Real dt) const { return subStepCount(dt, solid_.stableTimeStep()); }
 
     CoupledStepReport step(Real dt);
@@ -127,6 +140,8 @@ class CoupledStepper {
     Field<Vec> meanVelocity_;
     Field<Vec> meanAcceleration_; ///< relaxed (what the layer and the schemes see)
     Real relaxation_ = 1.0;
+    Real addedMassFactor_ = 0.0; ///< C_c (0: no limit)
+    Real massPerArea_ = 0.0;     ///< m_s, the lightest body's mass per unit interface area
     Field<Vec> layerStart_; ///< dummy positions at the start of the fluid step
     Real layerT0_ = 0.0;
     Field<Vec> load_;

@@ -152,9 +152,11 @@ void FluidSolver::restore(const FluidSolverState& s) {
     initialised_ = true;
 }
 
+Real FluidSolver::acousticTimeScale() const { return kernel_.h() / (eos_.c0() + maxSpeed_); }
+
 Real FluidSolver::stableTimeStep() const {
     const Real h = kernel_.h();
-    Real dt = h / (eos_.c0() + maxSpeed_);
+    Real dt = acousticTimeScale();
     if (maxAccel_ > 0.0) dt = std::min(dt, std::sqrt(h / maxAccel_));
     return params_.cfl * dt;
 }

@@ -70,6 +70,8 @@ class FluidSolver {
 
     /// Z19 (21) with the force criterion read as √(h/a_max) (NUMERICS §2 Fix).
     Real stableTimeStep() const;
+    /// h/(c0 + v_max) of the last rate evaluation: the fluid's acoustic step before its factor.
+    Real acousticTimeScale() const;
 
     /// One step of length dt. `extraAcceleration` (per fluid particle, optional) is added to
     /// the rates of this step, e.g. repulsive forces from an interface scheme.

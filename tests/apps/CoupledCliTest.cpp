@@ -243,6 +243,10 @@ TEST(CoupledCli, SchemeConstantsOutOfRangeAreRejected) {
                      {"command line", "coupling.acceleration_relaxation"});
     expectInputError(run("run " + f.string() + " --coupling.two_sided_dummies=maybe"), out,
                      {"command line", "coupling.two_sided_dummies"});
+    expectInputError(run("run " + f.string() + " --coupling.cfl=1.5"), out,
+                     {"command line", "coupling.cfl", "[0, 1]"});
+    expectInputError(run("run " + f.string() + " --coupling.cfl=-0.1"), out,
+                     {"command line", "coupling.cfl"});
     for (const auto& e : floe::schemeTable())
         for (const auto& c : e.constants) {
             std::ostringstream bad;
@@ -351,4 +355,54 @@ TEST(CoupledCli, CompareRejectsUnknownSchemesAndWritesItsTable) {
     EXPECT_GT(std::stod(cells[3]), 0.0) << row;
     EXPECT_GT(std::stod(cells[5]), 0.0) << row;
     EXPECT_EQ(cells[6], "nan") << row;
+}
+
+// The added-mass limit (CoupledStepper::setAddedMassLimit): run.json reports the gate's mass per
+// area and the added-mass number of the fluid's step factor, a fluid factor above the measured
+// divergence is warned about, and coupling.cfl keeps the step below it.
+TEST(CoupledCli, AddedMassNumberIsReportedWarnedAboutAndLimited) {
+    floe::test::TempDir tmp;
+    auto json = [](const fs::path& dir) {
+        std::stringstream j;
+        j << std::ifstream(dir / "run.json").rdbuf();
+        return j.str();
+    };
+    auto number = [](const std::string& text, const std::string& key) {
+        const auto at = text.find("\"" + key + "\": ");
+        EXPECT_NE(at, std::string::npos) << key << " in " << text;
+        return std::stod(text.substr(at + key.size() + 4));
+    };
+    for (const char* d : {"ca", "cb", "cc"})
+        fs::create_directories(tmp.path() / d);
+    // Rubber 10 mm thick at 1100 kg/m³: 11 kg/m²; h_f = 1.5 × 5 mm, so at fluid.cfl = 0.2 the
+    // number is 0.2 √(1000 × 0.0075 / 11) = 0.165.
+    const fs::path a = tmp.path() / "a";
+    const Result ra = run("run " + writeCase(tmp.path() / "ca", tinyGate(a)).string() +
+                          " --no-progress --no-plots");
+    ASSERT_EQ(ra.code, 0) << ra.output;
+    EXPECT_EQ(ra.output.find("added-mass"), std::string::npos) << ra.output;
+    const std::string ja = json(a);
+    EXPECT_NEAR(number(ja, "interface_mass_per_area"), 11.0, 1e-9);
+    EXPECT_NEAR(number(ja, "added_mass_number"), 0.2 * std::sqrt(1000.0 * 0.0075 / 11.0), 1e-9);
+    EXPECT_EQ(number(ja, "coupling_cfl"), 0.0);
+    const long long stepsA = static_cast<long long>(number(ja, "steps"));
+
+    // fluid.cfl = 0.6: number 0.50, warned about; with coupling.cfl = 0.1 the step is the
+    // limit's, 0.1/0.165 of the 0.2 run's, so about 1.65 times its steps.
+    const fs::path b = tmp.path() / "b";
+    const Result rb = run("run " + writeCase(tmp.path() / "cb", tinyGate(b)).string() +
+                          " --no-progress --no-plots --fluid.cfl=0.6 --case.t_end=0.0005");
+    ASSERT_EQ(rb.code, 0) << rb.output;
+    EXPECT_NE(rb.output.find("warning: the coupled step's added-mass number is 0.49"),
+              std::string::npos)
+        << rb.output;
+    const fs::path c = tmp.path() / "c";
+    const Result rc = run("run " + writeCase(tmp.path() / "cc", tinyGate(c)).string() +
+                          " --no-progress --no-plots --fluid.cfl=0.6 --coupling.cfl=0.1");
+    ASSERT_EQ(rc.code, 0) << rc.output;
+    EXPECT_EQ(rc.output.find("added-mass"), std::string::npos) << rc.output;
+    const long long stepsC = static_cast<long long>(number(json(c), "steps"));
+    EXPECT_NEAR(static_cast<double>(stepsC) / static_cast<double>(stepsA),
+                0.2 * std::sqrt(1000.0 * 0.0075 / 11.0) / 0.1, 0.1)
+        << stepsA << " and " << stepsC << " steps";
 }
