@@ -327,6 +327,9 @@ def archive_run(case, out, folder, gauges=None):
     os.replace(tmp, folder)
 
 
+_warned_other_case = set()
+
+
 def archived_segments(folder, case):
     """The segment folders (out, out_2, ...) of the completed run archived in `folder` when it
     is a run of `case` (but for output.dir), else None. An archived run of another case (the
@@ -345,8 +348,10 @@ def archived_segments(folder, case):
     except fp.PostError:
         return None
     if not _same_case(archived, current):
-        print(f"floe_flexure_sweep.py: {folder} is a run of another case (the base case has "
-              "changed since it was archived); not used", file=sys.stderr)
+        if folder not in _warned_other_case:  # said once, however often the run is looked at
+            _warned_other_case.add(folder)
+            print(f"floe_flexure_sweep.py: {folder} is a run of another case (the base case "
+                  "has changed since it was archived); not used", file=sys.stderr)
         return None
     return kept
 
@@ -462,6 +467,11 @@ def main(argv=None):
                          "completed there instead of running them (e.g. "
                          "docs/data/floe_flexure_sweep)")
     args = ap.parse_args(argv)
+    _warned_other_case.clear()  # once per command
+    if args.archive and os.path.exists(args.archive) and not os.path.isdir(args.archive):
+        print(f"floe_flexure_sweep.py: --archive {args.archive} is a file, not a folder",
+              file=sys.stderr)
+        return 2
     try:
         with open(args.base, encoding="utf-8") as f:
             base = f.read()

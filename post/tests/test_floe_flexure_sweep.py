@@ -287,6 +287,26 @@ class Reading(unittest.TestCase):
             self.assertIn("is a run of another case", text)
             with open(log) as f:
                 self.assertEqual(len(f.read().splitlines()), 1)  # run again
+            # a completed run analysed beside it replaces it in the archive; the other case is
+            # named once, though looked at twice (for restoring, then before archiving)
+            with unittest.mock.patch.object(sweep, "theory_per_amplitude", return_value=0.05):
+                rc, text = quiet(sweep.main, [first, "--analyse-only", *args])
+            self.assertEqual(rc, 0, text)
+            self.assertEqual(text.count("is a run of another case"), 1, text)
+            with open(os.path.join(kept, "case.ini")) as f:
+                self.assertIn("E = 500e6", f.read())
+
+    def test_an_archive_that_is_a_file_is_refused(self):
+        with tempfile.TemporaryDirectory() as folder:
+            archive = os.path.join(folder, "archive")
+            with open(archive, "w") as f:
+                f.write("not a folder\n")
+            out = os.path.join(folder, "sweep")
+            rc, text = quiet(sweep.main, [out, "--base", BASE, "--archive", archive, "--dry-run"])
+            self.assertEqual(rc, 2)
+            self.assertIn("--archive", text)
+            self.assertIn("is a file", text)
+            self.assertFalse(os.path.exists(out))  # nothing written
 
     def test_jobs_and_threads_below_one_are_refused(self):
         with tempfile.TemporaryDirectory() as folder:
