@@ -198,8 +198,8 @@ void Simulation::buildCoupling(const CaseConfig& c, FluidSetup& fluid, SolidSetu
         if (couplingCfl_ > 0.0) number = std::min(number, couplingCfl_);
         if (number > 0.3) {
             std::ostringstream w;
-            w << "the coupled step's added-mass number is " << number << " (fluid.cfl = "
-              << fluid.params.cfl << ", the lightest plate " << massPerArea_
+            w << "the coupled step's added-mass number is " << number
+              << " (fluid.cfl = " << fluid.params.cfl << ", the lightest plate " << massPerArea_
               << " kg/m^2 per unit area): the staggered coupling was seen to diverge from "
                  "0.26-0.33; lower fluid.cfl or set coupling.cfl = 0.2 (docs/PERFORMANCE.md)";
             warnings_.push_back(w.str());

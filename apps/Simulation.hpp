@@ -160,8 +160,8 @@ class Simulation {
     SchemeInfo scheme_;
     Real relaxation_ = 0.2;
     bool twoSided_ = true;
-    Real couplingCfl_ = 0.0;  ///< coupling.cfl: the added-mass step factor (0: none)
-    Real massPerArea_ = 0.0;  ///< the lightest plate's ρ_s × thickness [kg/m²]
+    Real couplingCfl_ = 0.0; ///< coupling.cfl: the added-mass step factor (0: none)
+    Real massPerArea_ = 0.0; ///< the lightest plate's ρ_s × thickness [kg/m²]
     std::size_t carved_ = 0;
     CoupledStepReport last_;
     Real work_ = 0.0, workExternal_ = 0.0, imbalance_ = 0.0, impulse_ = 0.0;

@@ -6,6 +6,8 @@
 
 namespace floe::app {
 
-const char* sourceId() { return FLOESPH_SOURCE_ID; }
+const char* sourceId() {
+    return FLOESPH_SOURCE_ID;
+}
 
 } // namespace floe::app

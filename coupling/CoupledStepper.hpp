@@ -142,7 +142,7 @@ class CoupledStepper {
     Real relaxation_ = 1.0;
     Real addedMassFactor_ = 0.0; ///< C_c (0: no limit)
     Real massPerArea_ = 0.0;     ///< m_s, the lightest body's mass per unit interface area
-    Field<Vec> layerStart_; ///< dummy positions at the start of the fluid step
+    Field<Vec> layerStart_;      ///< dummy positions at the start of the fluid step
     Real layerT0_ = 0.0;
     Field<Vec> load_;
     Field<Vec> extra_;

@@ -152,7 +152,9 @@ void FluidSolver::restore(const FluidSolverState& s) {
     initialised_ = true;
 }
 
-Real FluidSolver::acousticTimeScale() const { return kernel_.h() / (eos_.c0() + maxSpeed_); }
+Real FluidSolver::acousticTimeScale() const {
+    return kernel_.h() / (eos_.c0() + maxSpeed_);
+}
 
 Real FluidSolver::stableTimeStep() const {
     const Real h = kernel_.h();

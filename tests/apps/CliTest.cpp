@@ -171,8 +171,8 @@ TEST(Cli, RunReportAndVersionNameTheSourceCommit) {
     js << json.rdbuf();
     std::smatch m;
     const std::string text = js.str();
-    ASSERT_TRUE(std::regex_search(text, m,
-                                  std::regex("\"source\": \"([0-9a-f]{12}(-dirty)?|unknown)\"")))
+    ASSERT_TRUE(
+        std::regex_search(text, m, std::regex("\"source\": \"([0-9a-f]{12}(-dirty)?|unknown)\"")))
         << text;
     const Result v = run("--version");
     EXPECT_EQ(v.code, 0);

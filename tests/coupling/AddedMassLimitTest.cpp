@@ -30,8 +30,8 @@ TEST(AddedMassLimit, KeepsTheStepToTheFormulaWhenItIsShorter) {
     EXPECT_NEAR(limited, 0.2 * std::sqrt(1.0 / (1000.0 * hf)) * tau, 1e-15);
     EXPECT_LT(limited, fluidStep);
     EXPECT_NEAR(stepper.addedMassNumber(limited), 0.2, 1e-12);
-    EXPECT_NEAR(stepper.addedMassNumber(fluidStep),
-                fluidStep / tau * std::sqrt(1000.0 * hf / 1.0), 1e-12);
+    EXPECT_NEAR(stepper.addedMassNumber(fluidStep), fluidStep / tau * std::sqrt(1000.0 * hf / 1.0),
+                1e-12);
     // The step the stepper proposes is one it can take.
     const CoupledStepReport r = stepper.step(limited);
     EXPECT_GE(r.subSteps, 1);
