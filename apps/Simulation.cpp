@@ -164,9 +164,28 @@ void Simulation::assemble(FluidSetup& fluid, SolidSetup& solid) {
         coupling_ = std::make_unique<CoupledStepper>(*fluid_, *solid_, std::move(pendingScheme_),
                                                      relaxation_, twoSided_, bodies_);
         coupling_->setExternalLoads(&loads_.loads);
-        if (massPerArea_ > 0.0) coupling_->setAddedMassLimit(couplingCfl_, massPerArea_);
+        if (massPerArea_ > 0.0) {
+            coupling_->setAddedMassLimit(couplingCfl_, massPerArea_);
+            // The step the run will take, in the added-mass number (the stepper's formula).
+            Real number = addedMassNumber();
+            if (couplingCfl_ > 0.0) number = std::min(number, couplingCfl_);
+            if (number > 0.3) {
+                std::ostringstream w;
+                w << "the coupled step's added-mass number is " << number
+                  << " (fluid.cfl = " << fluid_->parameters().cfl << ", the lightest plate "
+                  << massPerArea_
+                  << " kg/m^2 per unit area): the staggered coupling was seen to diverge from "
+                     "0.26-0.33; lower fluid.cfl or set coupling.cfl = 0.2 (docs/PERFORMANCE.md)";
+                warnings_.push_back(w.str());
+            }
+        }
     }
     fluidSetup_ = std::move(fluid);
+}
+
+Real Simulation::addedMassNumber() const {
+    // ω_c Δt at the fluid's own step factor (CoupledStepper::setAddedMassLimit).
+    return coupling_->addedMassNumber(fluid_->parameters().cfl * fluid_->acousticTimeScale());
 }
 
 void Simulation::buildCoupling(const CaseConfig& c, FluidSetup& fluid, SolidSetup& solid) {
@@ -190,20 +209,6 @@ void Simulation::buildCoupling(const CaseConfig& c, FluidSetup& fluid, SolidSetu
         const Real side = (p.hi - p.lo).minCoeff();
         const Real m = solid.material.referenceDensity() * side;
         if (massPerArea_ == 0.0 || m < massPerArea_) massPerArea_ = m;
-    }
-    if (massPerArea_ > 0.0) {
-        const Real hf = fluid.params.kappa * fluid.params.dx;
-        const Real root = std::sqrt(fluid.params.rho0 * hf / massPerArea_);
-        Real number = fluid.params.cfl * root;
-        if (couplingCfl_ > 0.0) number = std::min(number, couplingCfl_);
-        if (number > 0.3) {
-            std::ostringstream w;
-            w << "the coupled step's added-mass number is " << number
-              << " (fluid.cfl = " << fluid.params.cfl << ", the lightest plate " << massPerArea_
-              << " kg/m^2 per unit area): the staggered coupling was seen to diverge from "
-                 "0.26-0.33; lower fluid.cfl or set coupling.cfl = 0.2 (docs/PERFORMANCE.md)";
-            warnings_.push_back(w.str());
-        }
     }
     // The interface geometry (side normals, Antoci's and He's surface) is checked here so that
     // a body it cannot describe is a bad input, not a failure after output began.
@@ -345,9 +350,7 @@ void Simulation::describe(io::RunReport& r, int threads) const {
         r.set("two_sided_dummies", twoSided_);
         r.set("coupling_cfl", couplingCfl_);
         r.set("interface_mass_per_area", massPerArea_);
-        // ω_c Δt at the fluid's own step factor (CoupledStepper::setAddedMassLimit).
-        r.set("added_mass_number",
-              coupling_->addedMassNumber(fluid_->parameters().cfl * fluid_->acousticTimeScale()));
+        r.set("added_mass_number", addedMassNumber());
     }
     r.set("fluid_particles", static_cast<long long>(fluid_ ? fluid_->particles().size() : 0));
     r.set("solid_particles", static_cast<long long>(solid_ ? solid_->particles().size() : 0));

@@ -160,6 +160,8 @@ class Simulation {
     SchemeInfo scheme_;
     Real relaxation_ = 0.2;
     bool twoSided_ = true;
+    /// ω_c Δt of the fluid's own step factor (coupled runs with a plate).
+    Real addedMassNumber() const;
     Real couplingCfl_ = 0.0; ///< coupling.cfl: the added-mass step factor (0: none)
     Real massPerArea_ = 0.0; ///< the lightest plate's ρ_s × thickness [kg/m²]
     std::size_t carved_ = 0;
