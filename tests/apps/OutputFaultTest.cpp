@@ -58,7 +58,10 @@ TEST(OutputFault, FolderThatVanishesStopsTheRunWithExitOne) {
     const auto f = writeCase(tmp.path(), stillWater(out, 0.01, 0.002));
     ChildRun run("run " + f.string() + " --no-progress --threads 1", tmp.path() / "log.txt");
     ASSERT_TRUE(waitForFile(out / "snap_000001.h5", run)) << readText(tmp.path() / "log.txt");
-    fs::remove_all(out);
+    // Renamed away in one step rather than removed file by file: the running child keeps
+    // creating files in the folder, and remove_all racing it fails with "Directory not
+    // empty" (seen in CI). The renamed folder goes with the temporary directory.
+    fs::rename(out, tmp.path() / "gone");
     ASSERT_TRUE(run.wait());
     const std::string log = readText(tmp.path() / "log.txt");
     EXPECT_EQ(run.exitCode(), 1) << log;
