@@ -164,6 +164,13 @@ const std::vector<KeySpec>& caseSchema() {
          "thickness, below which the staggered coupling of a light solid stays stable (it was "
          "seen to diverge from C_c = 0.26-0.33; docs/PERFORMANCE.md). 0 (default): the fluid's "
          "step alone. With it, fluid.cfl can be raised up to the fluid's own limit"},
+        {"coupling.interface_stiffness", false,
+         "coupled mode: factor beta in [0, 100] of the interface springs, the water's stiffness "
+         "against the ice's departure from the path its dummy layer was given, felt in the "
+         "solid sub-steps a step before the water answers it. They lift the staggered "
+         "coupling's added-mass limit (see coupling.cfl) so that fluid.cfl can go to 0.6-0.8; "
+         "not momentum-exact (run.json: interface_spring_impulse_relative). 0 (default): off; "
+         "20 recommended (docs/PERFORMANCE.md)"},
         {"coupling.two_sided_dummies", false,
          "coupled mode: true gives each ice dummy a front and a back pressure, each from the "
          "fluid on its own side, so fluid on one face of a solid thinner than the fluid kernel's "

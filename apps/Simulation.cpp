@@ -164,18 +164,27 @@ void Simulation::assemble(FluidSetup& fluid, SolidSetup& solid) {
         coupling_ = std::make_unique<CoupledStepper>(*fluid_, *solid_, std::move(pendingScheme_),
                                                      relaxation_, twoSided_, bodies_);
         coupling_->setExternalLoads(&loads_.loads);
+        coupling_->setInterfaceStiffness(interfaceStiffness_);
         if (massPerArea_ > 0.0) {
             coupling_->setAddedMassLimit(couplingCfl_, massPerArea_);
             // The step the run will take, in the added-mass number (the stepper's formula).
             Real number = addedMassNumber();
             if (couplingCfl_ > 0.0) number = std::min(number, couplingCfl_);
-            if (number > 0.3) {
+            // Without the interface springs the coupling was seen to diverge from 0.26; with
+            // them it was tested to 0.85 (docs/PERFORMANCE.md).
+            const bool springs = interfaceStiffness_ > 0.0;
+            if (number > (springs ? 0.85 : 0.3)) {
                 std::ostringstream w;
                 w << "the coupled step's added-mass number is " << number
                   << " (fluid.cfl = " << fluid_->parameters().cfl << ", the lightest plate "
-                  << massPerArea_
-                  << " kg/m^2 per unit area): the staggered coupling was seen to diverge from "
-                     "0.26-0.33; lower fluid.cfl or set coupling.cfl = 0.2 (docs/PERFORMANCE.md)";
+                  << massPerArea_ << " kg/m^2 per unit area): ";
+                if (springs)
+                    w << "beyond 0.85, the largest tested with coupling.interface_stiffness; "
+                         "lower fluid.cfl or set coupling.cfl (docs/PERFORMANCE.md)";
+                else
+                    w << "the staggered coupling was seen to diverge from 0.26-0.33; lower "
+                         "fluid.cfl, set coupling.cfl = 0.2 or coupling.interface_stiffness = 20 "
+                         "(docs/PERFORMANCE.md)";
                 warnings_.push_back(w.str());
             }
         }
@@ -202,6 +211,8 @@ void Simulation::buildCoupling(const CaseConfig& c, FluidSetup& fluid, SolidSetu
     twoSided_ = c.boolean("coupling.two_sided_dummies", twoSided_);
     couplingCfl_ = c.real("coupling.cfl", couplingCfl_, 0.0, 1.0,
                           "a factor in [0, 1] (0: no added-mass limit on the step)");
+    interfaceStiffness_ = c.real("coupling.interface_stiffness", interfaceStiffness_, 0.0, 100.0,
+                                 "a factor in [0, 100] (0: off; 20 recommended)");
     // The interface's mass per unit area, for the added-mass limit: a plate's density times
     // its thickness (its shorter side); the lightest plate sets it.
     massPerArea_ = 0.0;
@@ -262,6 +273,7 @@ void Simulation::step(Real t, Real dt) {
         workExternal_ += last_.workExternal;
         imbalance_ += last_.momentumImbalance;
         impulse_ += last_.loadOnSolid.norm() * dt;
+        springImpulse_ += last_.springOnSolid * dt;
         subStepsTotal_ += last_.subSteps;
         subStepsMax_ = std::max(subStepsMax_, last_.subSteps);
     } else if (fluid_) {
@@ -349,6 +361,7 @@ void Simulation::describe(io::RunReport& r, int threads) const {
         r.set("acceleration_relaxation", relaxation_);
         r.set("two_sided_dummies", twoSided_);
         r.set("coupling_cfl", couplingCfl_);
+        r.set("coupling_interface_stiffness", interfaceStiffness_);
         r.set("interface_mass_per_area", massPerArea_);
         r.set("added_mass_number", addedMassNumber());
     }
@@ -442,6 +455,9 @@ void Simulation::summarise(io::RunReport& r, RunSummary& s, Real tReached, long 
     r.set("seconds_solid_substeps", coupling_->solidSeconds());
     r.set("seconds_interface", coupling_->interfaceSeconds());
     r.set("momentum_imbalance_relative", s.momentumImbalance);
+    // The interface springs' net impulse over the run against the load's (0 without them).
+    r.set("interface_spring_impulse_relative",
+          impulse_ > 0 ? springImpulse_.norm() / impulse_ : 0.0);
     r.set("interface_work", work_);
     r.set("external_work", workExternal_);
     references_.report(r, tMax);

@@ -148,6 +148,7 @@ CoupledStepReport CoupledStepper::step(Real dt) {
     rebuildLists();
     const InterfaceState before = state(dt);
     scheme_->fillDummyLayer(before, dummy_);
+    if (stiffness_ > 0.0) interfaceSprings(r);
     const std::size_t nf = fluid_.particles().size();
     extra_.assign(nf, Vec::Zero());
     const bool hasExtra = scheme_->addFluidAcceleration(before, extra_);
@@ -175,6 +176,33 @@ CoupledStepReport CoupledStepper::step(Real dt) {
     return r;
 }
 
+void CoupledStepper::interfaceSprings(CoupledStepReport& r) {
+    // k_i = β ρ_f c_f² V_i w_i / h_f², with c_f/h_f taken as 1/τ, τ = h_f/(c_f + v_max) (the
+    // fluid's acoustic time scale), w_i = Σ_f V_f W_if the share of i's kernel in water: the
+    // water's pressure answers a displacement δ of a face by about ρ_f c_f² δ / h_f per unit
+    // area, spread over the particles the water reaches. Clamped particles do not move.
+    const SolidParticles& s = solid_.particles();
+    const FluidParticles& f = fluid_.particles();
+    const WendlandC2& W = fluid_.kernel();
+    const std::size_t n = s.size();
+    springK_.resize(n);
+    layerVelocity_.assign(meanVelocity_.begin(), meanVelocity_.end());
+    const Real tau = fluid_.acousticTimeScale();
+    const Real scale = stiffness_ * fluid_.parameters().rho0 / (tau * tau);
+    Real omegaMax = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        Real w = 0.0;
+        for (const Index j : solidToFluid_.of(i))
+            w += f.mass[j] / f.density[j] * W.W((s.position[i] - f.position[j]).norm());
+        springK_[i] = s.clamped[i] ? 0.0 : scale * s.volume(i) * w;
+        omegaMax = std::max(omegaMax, std::sqrt(springK_[i] / s.mass[i]));
+    }
+    // The springs are integrated explicitly in the sub-steps: keep ω_k Δt_s to 0.5 (an
+    // oscillator's leapfrog is stable to 2) so they never set a stability limit of their own.
+    const int forSprings = static_cast<int>(std::ceil(omegaMax * r.dt / 0.5));
+    r.subSteps = std::max(r.subSteps, forSprings);
+}
+
 void CoupledStepper::advanceSolid(Real t0, Real dt, CoupledStepReport& r) {
     // The solid's sub-steps over the fluid step, under the interface load held from its end
     // (and the external loads, evaluated at each sub-step's start); then the mean velocity
@@ -183,25 +211,47 @@ void CoupledStepper::advanceSolid(Real t0, Real dt, CoupledStepReport& r) {
     x0_.assign(s.position.begin(), s.position.end());
     v0_.assign(s.velocity.begin(), s.velocity.end());
     const Real dts = dt / r.subSteps;
-    if (!external_ || external_->empty()) {
+    const bool external = external_ && !external_->empty();
+    const bool springs = stiffness_ > 0.0;
+    if (!external && !springs) {
         for (int k = 0; k < r.subSteps; ++k)
             solid_.step(dts, load_);
     } else {
         const std::size_t n = s.size();
         totalForce_.resize(n);
+        externalForce_.resize(n);
+        springForce_.resize(n);
+        if (!external) std::fill(externalForce_.begin(), externalForce_.end(), Vec::Zero());
+        if (!springs) std::fill(springForce_.begin(), springForce_.end(), Vec::Zero());
         for (int k = 0; k < r.subSteps; ++k) {
-            external_->evaluate(t0 + k * dts, s, externalForce_);
+            if (external) external_->evaluate(t0 + k * dts, s, externalForce_);
+            // The springs act on the solid's departure from the path the dummy layer was
+            // given in this fluid step (x0 + t v_layer), which the water has not yet answered.
+            const Real t = k * dts;
+            if (springs)
+                for (std::size_t i = 0; i < n; ++i)
+                    springForce_[i] =
+                        -springK_[i] * (s.position[i] - x0_[i] - t * layerVelocity_[i]);
             for (std::size_t i = 0; i < n; ++i) {
-                totalForce_[i] = load_[i] + externalForce_[i];
+                totalForce_[i] = load_[i] + externalForce_[i] + springForce_[i];
                 r.externalOnSolid += externalForce_[i];
+                r.springOnSolid += springForce_[i];
             }
             subStart_.assign(s.position.begin(), s.position.end());
             solid_.step(dts, totalForce_);
             for (std::size_t i = 0; i < n; ++i)
-                if (!s.clamped[i])
-                    r.workExternal += externalForce_[i].dot(s.position[i] - subStart_[i]);
+                if (!s.clamped[i]) {
+                    const Vec dx = s.position[i] - subStart_[i];
+                    r.workExternal += externalForce_[i].dot(dx);
+                    r.workOnSolid += springForce_[i].dot(dx);
+                }
         }
         r.externalOnSolid /= static_cast<Real>(r.subSteps);
+        r.springOnSolid /= static_cast<Real>(r.subSteps);
+        // The springs are the water's answer felt a step early, on the solid only: they count
+        // in the interface's momentum imbalance (their net impulse over a run is small,
+        // docs/PERFORMANCE.md, but not zero).
+        r.momentumImbalance = (r.loadOnSolid + r.springOnSolid + r.loadOnFluid).norm() * dt;
     }
     for (std::size_t i = 0; i < s.size(); ++i) {
         meanVelocity_[i] = (s.position[i] - x0_[i]) / dt;

@@ -52,6 +52,8 @@ struct CoupledStepReport {
     /// The external loads (moorings, point loads), summed over the solid and averaged over the
     /// sub-steps [N/m], and their work this step [J/m].
     Vec externalOnSolid = Vec::Zero();
+    /// The interface springs' force (setInterfaceStiffness), summed and averaged [N/m].
+    Vec springOnSolid = Vec::Zero();
     Real workExternal = 0.0;
 };
 
@@ -97,6 +99,18 @@ class CoupledStepper {
     /// four setups). With `factor` C_c > 0 the coupled step is also kept to
     /// C_c √(m_s / (ρ_f h_f)) h_f/(c_f + v_max); 0 (the default) leaves the fluid's step alone.
     void setAddedMassLimit(Real factor, Real massPerArea);
+    /// Interface springs, which lift the added-mass limit above (docs/PERFORMANCE.md, "Interface
+    /// springs"). Within a fluid step the solid moves under a load the fluid computed for the
+    /// ice layer moving on the previous step's mean velocity; the water answers the solid's
+    /// departure from that path only in the next step, and that one-step-late answer is what
+    /// diverges. With `beta` > 0 each sub-step adds the answer early, on the solid only:
+    /// −k_i (x_i − x_i⁰ − t v_layer,i), k_i = β ρ_f V_i w_i / τ² (τ = h_f/(c_f + v_max), so
+    /// ρ_f/τ² ≈ ρ_f c_f²/h_f², the water's stiffness per area over h_f), w_i = Σ_f V_f W_if the
+    /// share of particle i's kernel in water (0 on dry and clamped particles). Not momentum-
+    /// exact: the springs' force is reported (CoupledStepReport::springOnSolid) and counted in
+    /// the momentum imbalance. The sub-steps are raised if needed so that √(k_i/m_i) Δt_s ≤ 0.5.
+    /// 0 (default): off, bit for bit as without.
+    void setInterfaceStiffness(Real beta) { stiffness_ = beta; }
     /// ω_c Δt of a step Δt by the formula above (the added-mass number).
     Real addedMassNumber(Real dt) const;
     Real interfaceMassPerArea() const { return massPerArea_; }
@@ -110,6 +124,8 @@ class CoupledStepper {
 
     const BoundaryParticles& dummyLayer() const { return dummy_; }
     const InterfaceGeometry& geometry() const { return geometry_; }
+    /// k_i of the last step (empty when the interface springs are off).
+    const Field<Real>& springStiffness() const { return springK_; }
     const InterfaceScheme& scheme() const { return *scheme_; }
     const SubCycleClock& clock() const { return clock_; }
     /// The last load on every solid particle.
@@ -124,6 +140,9 @@ class CoupledStepper {
     InterfaceState state(Real dt) const;
     /// The solid over one fluid step of length dt from t0, in r.subSteps sub-steps.
     void advanceSolid(Real t0, Real dt, CoupledStepReport& r);
+    /// k_i of setInterfaceStiffness for this step (lists fresh, before the fluid step); raises
+    /// r.subSteps if the springs need it.
+    void interfaceSprings(CoupledStepReport& r);
 
     FluidSolver& fluid_;
     SolidSolver& solid_;
@@ -142,6 +161,10 @@ class CoupledStepper {
     Real relaxation_ = 1.0;
     Real addedMassFactor_ = 0.0; ///< C_c (0: no limit)
     Real massPerArea_ = 0.0;     ///< m_s, the lightest body's mass per unit interface area
+    Real stiffness_ = 0.0;       ///< β of setInterfaceStiffness (0: off)
+    Field<Real> springK_;        ///< k_i of this step (setInterfaceStiffness)
+    Field<Vec> layerVelocity_;   ///< the velocity the layer moved with in this fluid step
+    Field<Vec> springForce_;     ///< the springs' force in one sub-step
     Field<Vec> layerStart_;      ///< dummy positions at the start of the fluid step
     Real layerT0_ = 0.0;
     Field<Vec> load_;

@@ -247,6 +247,10 @@ TEST(CoupledCli, SchemeConstantsOutOfRangeAreRejected) {
                      {"command line", "coupling.cfl", "[0, 1]"});
     expectInputError(run("run " + f.string() + " --coupling.cfl=-0.1"), out,
                      {"command line", "coupling.cfl"});
+    expectInputError(run("run " + f.string() + " --coupling.interface_stiffness=-1"), out,
+                     {"command line", "coupling.interface_stiffness", "[0, 100]"});
+    expectInputError(run("run " + f.string() + " --coupling.interface_stiffness=soft"), out,
+                     {"command line", "coupling.interface_stiffness"});
     for (const auto& e : floe::schemeTable())
         for (const auto& c : e.constants) {
             std::ostringstream bad;
@@ -405,4 +409,20 @@ TEST(CoupledCli, AddedMassNumberIsReportedWarnedAboutAndLimited) {
     EXPECT_NEAR(static_cast<double>(stepsC) / static_cast<double>(stepsA),
                 0.2 * std::sqrt(1000.0 * 0.0075 / 11.0) / 0.1, 0.1)
         << stepsA << " and " << stepsC << " steps";
+    EXPECT_EQ(number(ja, "coupling_interface_stiffness"), 0.0);
+    EXPECT_EQ(number(ja, "interface_spring_impulse_relative"), 0.0);
+
+    // With the interface springs the warning moves to 0.85 (0.49 passes) and run.json reports
+    // β and the springs' net impulse, which is not zero.
+    fs::create_directories(tmp.path() / "cd");
+    const fs::path d = tmp.path() / "d";
+    const Result rd = run("run " + writeCase(tmp.path() / "cd", tinyGate(d)).string() +
+                          " --no-progress --no-plots --fluid.cfl=0.6 --case.t_end=0.0005"
+                          " --coupling.interface_stiffness=20");
+    ASSERT_EQ(rd.code, 0) << rd.output;
+    EXPECT_EQ(rd.output.find("added-mass"), std::string::npos) << rd.output;
+    const std::string jd = json(d);
+    EXPECT_EQ(number(jd, "coupling_interface_stiffness"), 20.0);
+    EXPECT_GT(number(jd, "interface_spring_impulse_relative"), 0.0);
+    EXPECT_GT(number(jd, "momentum_imbalance_relative"), 0.0);
 }
