@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -68,6 +69,23 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
     for (std::size_t k = 1; k < x.size(); ++k)
         if (x[k] >= at) return y[k - 1] + (y[k] - y[k - 1]) * (at - x[k - 1]) / (x[k] - x[k - 1]);
     return NAN;
+}
+
+/// rms of y minus its centred running mean over `window` samples, over the samples whose whole
+/// window lies inside the record (post/load_noise.py's measure, one probe line per step).
+double loadNoise(const std::vector<double>& y, std::size_t window) {
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (std::size_t k = window; k + window < y.size(); ++k) {
+        double mean = 0.0;
+        const std::size_t a = k - window / 2;
+        for (std::size_t m = a; m < a + window; ++m)
+            mean += y[m];
+        mean /= static_cast<double>(window);
+        sum += (y[k] - mean) * (y[k] - mean);
+        ++count;
+    }
+    return count > 0 ? std::sqrt(sum / static_cast<double>(count)) : NAN;
 }
 
 } // namespace
@@ -230,6 +248,40 @@ TEST(Regression, ElasticGateOpensLikeTheExperimentAtFirst) {
     std::stringstream json;
     json << std::ifstream(out / "run.json").rdbuf();
     EXPECT_NE(json.str().find("\"momentum_imbalance_relative\": 0"), std::string::npos);
+}
+
+TEST(Regression, InterfaceSpringsLetTheGateTakeThreeTimesTheFluidStep) {
+    // The gate (5.5 kg/m²) at fluid.cfl = 0.6 is past the staggered coupling's added-mass limit
+    // (ω_c Δt 0.50; docs/PERFORMANCE.md): its interface load rings at 46× the noise of the
+    // case's 0.2. With coupling.interface_stiffness = 20 it stays within 3× that noise and the
+    // tip within 3 % of the 0.2 run's, in a third of the fluid steps.
+    const floe::test::TempDir tmp("regression_interface_springs");
+    const std::string common = "--case.t_end=0.04 --probes.interval=1e-6 --threads 1 ";
+    struct Run {
+        double noise, tip;
+        std::size_t steps;
+    };
+    auto run = [&](const std::string& name, const std::string& options) {
+        const fs::path out = runCase(tmp, "elastic_gate", common + options, name);
+        const Series s = readCsv(out / "probes.csv");
+        std::vector<double> t, load;
+        for (const auto& r : s.rows) {
+            t.push_back(r[0]);
+            load.push_back(r[s.column("load_x")]);
+        }
+        // A 2 ms window, in samples (one line per step).
+        const std::size_t w = std::max<std::size_t>(
+            3, static_cast<std::size_t>(std::lround(0.002 / ((t.back() - t.front()) /
+                                                             static_cast<double>(t.size() - 1)))));
+        return Run{loadNoise(load, w), s.rows.back()[s.column("tip_dx")], s.rows.size()};
+    };
+    const Run base = run("cfl02", "--fluid.cfl=0.2");
+    const Run bare = run("cfl06", "--fluid.cfl=0.6");
+    const Run sprung = run("cfl06_springs", "--fluid.cfl=0.6 --coupling.interface_stiffness=20");
+    EXPECT_GT(bare.noise, 10.0 * base.noise) << "the limit this test is about";
+    EXPECT_LT(sprung.noise, 3.0 * base.noise) << base.noise;
+    EXPECT_NEAR(sprung.tip, base.tip, 0.03 * base.tip);
+    EXPECT_LT(static_cast<double>(sprung.steps), 0.4 * static_cast<double>(base.steps));
 }
 
 TEST(Regression, EverySchemeRunsTheThinGatesFirstFortyMilliseconds) {
