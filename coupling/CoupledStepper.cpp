@@ -199,8 +199,67 @@ void CoupledStepper::interfaceSprings(CoupledStepReport& r) {
     }
     // The springs are integrated explicitly in the sub-steps: keep ω_k Δt_s to 0.5 (an
     // oscillator's leapfrog is stable to 2) so they never set a stability limit of their own.
-    const int forSprings = static_cast<int>(std::ceil(omegaMax * r.dt / 0.5));
-    r.subSteps = std::max(r.subSteps, forSprings);
+    const Real need = omegaMax * r.dt / 0.5;
+    if (need > r.subSteps) r.subSteps = static_cast<int>(std::min<Real>(std::ceil(need), 1e6));
+}
+
+template <bool External, bool Springs>
+void CoupledStepper::subSteps(Real t0, Real dts, CoupledStepReport& r) {
+    // The sub-steps with external loads and/or interface springs. One pass before each
+    // sub-step (its loads, and the positions it starts from) and one after (the work), per
+    // particle accumulators where no order is fixed by earlier results: the loads' sums and
+    // work are summed in particle order per sub-step as before the springs existed (bit for
+    // bit), the springs' once per fluid step.
+    const SolidParticles& s = solid_.particles();
+    const std::size_t n = s.size();
+    totalForce_.resize(n);
+    subStart_.resize(n);
+    if (Springs) {
+        springForce_.resize(n);
+        springSum_.assign(n, Vec::Zero());
+        springWork_.assign(n, 0.0);
+    }
+    for (int k = 0; k < r.subSteps; ++k) {
+        if (External) external_->evaluate(t0 + k * dts, s, externalForce_);
+        // The springs act on the solid's departure from the path the dummy layer was given in
+        // this fluid step (x0 + t v_layer), which the water has not yet answered.
+        const Real t = k * dts;
+        for (std::size_t i = 0; i < n; ++i) {
+            Vec f = load_[i];
+            if (External) {
+                f += externalForce_[i];
+                r.externalOnSolid += externalForce_[i];
+            }
+            if (Springs) {
+                const Vec spring = -springK_[i] * (s.position[i] - x0_[i] - t * layerVelocity_[i]);
+                springForce_[i] = spring;
+                springSum_[i] += spring;
+                f += spring;
+            }
+            totalForce_[i] = f;
+            subStart_[i] = s.position[i];
+        }
+        solid_.step(dts, totalForce_);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (s.clamped[i]) continue;
+            const Vec dx = s.position[i] - subStart_[i];
+            if (External) r.workExternal += externalForce_[i].dot(dx);
+            if (Springs) springWork_[i] += springForce_[i].dot(dx);
+        }
+    }
+    const Real count = static_cast<Real>(r.subSteps);
+    if (External) r.externalOnSolid /= count;
+    if (Springs) {
+        for (std::size_t i = 0; i < n; ++i) {
+            r.springOnSolid += springSum_[i];
+            r.workOnSolid += springWork_[i];
+        }
+        r.springOnSolid /= count;
+        // The springs are the water's answer felt a step early, on the solid only: they count
+        // in the interface's momentum imbalance (their net impulse over a run is small,
+        // docs/PERFORMANCE.md, but not zero).
+        r.momentumImbalance = (r.loadOnSolid + r.springOnSolid + r.loadOnFluid).norm() * r.dt;
+    }
 }
 
 void CoupledStepper::advanceSolid(Real t0, Real dt, CoupledStepReport& r) {
@@ -216,42 +275,12 @@ void CoupledStepper::advanceSolid(Real t0, Real dt, CoupledStepReport& r) {
     if (!external && !springs) {
         for (int k = 0; k < r.subSteps; ++k)
             solid_.step(dts, load_);
+    } else if (!springs) {
+        subSteps<true, false>(t0, dts, r);
+    } else if (external) {
+        subSteps<true, true>(t0, dts, r);
     } else {
-        const std::size_t n = s.size();
-        totalForce_.resize(n);
-        externalForce_.resize(n);
-        springForce_.resize(n);
-        if (!external) std::fill(externalForce_.begin(), externalForce_.end(), Vec::Zero());
-        if (!springs) std::fill(springForce_.begin(), springForce_.end(), Vec::Zero());
-        for (int k = 0; k < r.subSteps; ++k) {
-            if (external) external_->evaluate(t0 + k * dts, s, externalForce_);
-            // The springs act on the solid's departure from the path the dummy layer was
-            // given in this fluid step (x0 + t v_layer), which the water has not yet answered.
-            const Real t = k * dts;
-            if (springs)
-                for (std::size_t i = 0; i < n; ++i)
-                    springForce_[i] =
-                        -springK_[i] * (s.position[i] - x0_[i] - t * layerVelocity_[i]);
-            for (std::size_t i = 0; i < n; ++i) {
-                totalForce_[i] = load_[i] + externalForce_[i] + springForce_[i];
-                r.externalOnSolid += externalForce_[i];
-                r.springOnSolid += springForce_[i];
-            }
-            subStart_.assign(s.position.begin(), s.position.end());
-            solid_.step(dts, totalForce_);
-            for (std::size_t i = 0; i < n; ++i)
-                if (!s.clamped[i]) {
-                    const Vec dx = s.position[i] - subStart_[i];
-                    r.workExternal += externalForce_[i].dot(dx);
-                    r.workOnSolid += springForce_[i].dot(dx);
-                }
-        }
-        r.externalOnSolid /= static_cast<Real>(r.subSteps);
-        r.springOnSolid /= static_cast<Real>(r.subSteps);
-        // The springs are the water's answer felt a step early, on the solid only: they count
-        // in the interface's momentum imbalance (their net impulse over a run is small,
-        // docs/PERFORMANCE.md, but not zero).
-        r.momentumImbalance = (r.loadOnSolid + r.springOnSolid + r.loadOnFluid).norm() * dt;
+        subSteps<false, true>(t0, dts, r);
     }
     for (std::size_t i = 0; i < s.size(); ++i) {
         meanVelocity_[i] = (s.position[i] - x0_[i]) / dt;

@@ -140,6 +140,9 @@ class CoupledStepper {
     InterfaceState state(Real dt) const;
     /// The solid over one fluid step of length dt from t0, in r.subSteps sub-steps.
     void advanceSolid(Real t0, Real dt, CoupledStepReport& r);
+    /// advanceSolid's sub-steps with external loads and/or springs.
+    template <bool External, bool Springs>
+    void subSteps(Real t0, Real dts, CoupledStepReport& r);
     /// k_i of setInterfaceStiffness for this step (lists fresh, before the fluid step); raises
     /// r.subSteps if the springs need it.
     void interfaceSprings(CoupledStepReport& r);
@@ -165,6 +168,8 @@ class CoupledStepper {
     Field<Real> springK_;        ///< k_i of this step (setInterfaceStiffness)
     Field<Vec> layerVelocity_;   ///< the velocity the layer moved with in this fluid step
     Field<Vec> springForce_;     ///< the springs' force in one sub-step
+    Field<Vec> springSum_;       ///< per particle: Σ over the sub-steps of the springs' force
+    Field<Real> springWork_;     ///< per particle: the springs' work over the sub-steps
     Field<Vec> layerStart_;      ///< dummy positions at the start of the fluid step
     Real layerT0_ = 0.0;
     Field<Vec> load_;
