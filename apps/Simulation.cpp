@@ -171,16 +171,17 @@ void Simulation::assemble(FluidSetup& fluid, SolidSetup& solid) {
             Real number = addedMassNumber();
             if (couplingCfl_ > 0.0) number = std::min(number, couplingCfl_);
             // Without the interface springs the coupling was seen to diverge from 0.26; with
-            // them it was tested to 0.85 (docs/PERFORMANCE.md).
+            // them whole gate runs were good up to 0.50 (docs/PERFORMANCE.md).
             const bool springs = interfaceStiffness_ > 0.0;
-            if (number > (springs ? 0.85 : 0.3)) {
+            if (number > (springs ? 0.5 : 0.3)) {
                 std::ostringstream w;
                 w << "the coupled step's added-mass number is " << number
                   << " (fluid.cfl = " << fluid_->parameters().cfl << ", the lightest plate "
                   << massPerArea_ << " kg/m^2 per unit area): ";
                 if (springs)
-                    w << "beyond 0.85, the largest tested with coupling.interface_stiffness; "
-                         "lower fluid.cfl or set coupling.cfl (docs/PERFORMANCE.md)";
+                    w << "beyond 0.5, the largest verified on whole runs with "
+                         "coupling.interface_stiffness (the fine gate failed at 0.47 with C_f "
+                         "0.8); lower fluid.cfl or set coupling.cfl (docs/PERFORMANCE.md)";
                 else
                     w << "the staggered coupling was seen to diverge from 0.26-0.33; lower "
                          "fluid.cfl, set coupling.cfl = 0.2 or coupling.interface_stiffness = 20 "

@@ -162,10 +162,10 @@ class Simulation {
     bool twoSided_ = true;
     /// ω_c Δt of the fluid's own step factor (coupled runs with a plate).
     Real addedMassNumber() const;
-    Real interfaceStiffness_ = 0.0; ///< coupling.interface_stiffness β (0: off)
+    Real interfaceStiffness_ = 0.0;   ///< coupling.interface_stiffness β (0: off)
     Vec springImpulse_ = Vec::Zero(); ///< Σ (the interface springs' force) Δt [N s/m]
-    Real couplingCfl_ = 0.0; ///< coupling.cfl: the added-mass step factor (0: none)
-    Real massPerArea_ = 0.0; ///< the lightest plate's ρ_s × thickness [kg/m²]
+    Real couplingCfl_ = 0.0;          ///< coupling.cfl: the added-mass step factor (0: none)
+    Real massPerArea_ = 0.0;          ///< the lightest plate's ρ_s × thickness [kg/m²]
     std::size_t carved_ = 0;
     CoupledStepReport last_;
     Real work_ = 0.0, workExternal_ = 0.0, imbalance_ = 0.0, impulse_ = 0.0;

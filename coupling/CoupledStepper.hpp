@@ -141,8 +141,7 @@ class CoupledStepper {
     /// The solid over one fluid step of length dt from t0, in r.subSteps sub-steps.
     void advanceSolid(Real t0, Real dt, CoupledStepReport& r);
     /// advanceSolid's sub-steps with external loads and/or springs.
-    template <bool External, bool Springs>
-    void subSteps(Real t0, Real dts, CoupledStepReport& r);
+    template <bool External, bool Springs> void subSteps(Real t0, Real dts, CoupledStepReport& r);
     /// k_i of setInterfaceStiffness for this step (lists fresh, before the fluid step); raises
     /// r.subSteps if the springs need it.
     void interfaceSprings(CoupledStepReport& r);

@@ -412,7 +412,7 @@ TEST(CoupledCli, AddedMassNumberIsReportedWarnedAboutAndLimited) {
     EXPECT_EQ(number(ja, "coupling_interface_stiffness"), 0.0);
     EXPECT_EQ(number(ja, "interface_spring_impulse_relative"), 0.0);
 
-    // With the interface springs the warning moves to 0.85 (0.49 passes) and run.json reports
+    // With the interface springs the warning moves to 0.5 (0.49 passes) and run.json reports
     // β and the springs' net impulse, which is not zero.
     fs::create_directories(tmp.path() / "cd");
     const fs::path d = tmp.path() / "d";
@@ -425,4 +425,13 @@ TEST(CoupledCli, AddedMassNumberIsReportedWarnedAboutAndLimited) {
     EXPECT_EQ(number(jd, "coupling_interface_stiffness"), 20.0);
     EXPECT_GT(number(jd, "interface_spring_impulse_relative"), 0.0);
     EXPECT_GT(number(jd, "momentum_imbalance_relative"), 0.0);
+    // fluid.cfl = 0.8: 0.66, beyond what whole runs verified with the springs.
+    fs::create_directories(tmp.path() / "ce");
+    const Result re =
+        run("run " + writeCase(tmp.path() / "ce", tinyGate(tmp.path() / "e")).string() +
+            " --no-progress --no-plots --fluid.cfl=0.8 --case.t_end=0.0005"
+            " --coupling.interface_stiffness=20");
+    ASSERT_EQ(re.code, 0) << re.output;
+    EXPECT_NE(re.output.find("added-mass number is 0.66"), std::string::npos) << re.output;
+    EXPECT_NE(re.output.find("beyond 0.5"), std::string::npos) << re.output;
 }

@@ -80,7 +80,8 @@ TEST(InterfaceSprings, OpposeTheDepartureAndCountInTheMomentumImbalance) {
     EXPECT_LT(rb.springOnSolid.norm(), rb.loadOnSolid.norm());
     Real shiftPlain = 0.0, shiftSprung = 0.0;
     for (std::size_t i = 0; i < a.solid.particles().size(); ++i) {
-        shiftPlain += a.solid.particles().position[i].x() - a.solid.particles().initialPosition[i].x();
+        shiftPlain +=
+            a.solid.particles().position[i].x() - a.solid.particles().initialPosition[i].x();
         shiftSprung +=
             b.solid.particles().position[i].x() - b.solid.particles().initialPosition[i].x();
     }

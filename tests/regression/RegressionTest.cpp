@@ -271,8 +271,8 @@ TEST(Regression, InterfaceSpringsLetTheGateTakeThreeTimesTheFluidStep) {
         }
         // A 2 ms window, in samples (one line per step).
         const std::size_t w = std::max<std::size_t>(
-            3, static_cast<std::size_t>(std::lround(0.002 / ((t.back() - t.front()) /
-                                                             static_cast<double>(t.size() - 1)))));
+            3, static_cast<std::size_t>(std::lround(
+                   0.002 / ((t.back() - t.front()) / static_cast<double>(t.size() - 1)))));
         return Run{loadNoise(load, w), s.rows.back()[s.column("tip_dx")], s.rows.size()};
     };
     const Run base = run("cfl02", "--fluid.cfl=0.2");
