@@ -14,13 +14,26 @@
 using namespace floe;
 using namespace floe::test;
 
-TEST(InterfaceSprings, OffIsBitForBitTheStepWithout) {
+namespace {
+
+/// Two copies of the blob against the block: one stepped without springs, one with β.
+struct PlainAndSprung {
     BlobAgainstBlock a, b;
-    CoupledStepper plain(a.fluid, a.solid, makeScheme("zhang2019"), 1.0, false);
-    CoupledStepper off(b.fluid, b.solid, makeScheme("zhang2019"), 1.0, false);
-    off.setInterfaceStiffness(0.0);
-    plain.initialise();
-    off.initialise();
+    CoupledStepper plain{a.fluid, a.solid, makeScheme("zhang2019"), 1.0, false};
+    CoupledStepper sprung{b.fluid, b.solid, makeScheme("zhang2019"), 1.0, false};
+    explicit PlainAndSprung(Real beta) {
+        sprung.setInterfaceStiffness(beta);
+        plain.initialise();
+        sprung.initialise();
+    }
+};
+
+} // namespace
+
+TEST(InterfaceSprings, OffIsBitForBitTheStepWithout) {
+    PlainAndSprung p(0.0);
+    const BlobAgainstBlock &a = p.a, &b = p.b;
+    CoupledStepper &plain = p.plain, &off = p.sprung;
     const Real dt = a.fluid.stableTimeStep();
     for (int k = 0; k < 5; ++k) {
         const CoupledStepReport ra = plain.step(dt), rb = off.step(dt);
@@ -66,13 +79,10 @@ TEST(InterfaceSprings, OpposeTheDepartureAndCountInTheMomentumImbalance) {
     // The blob is compressed by 1 %, so its pressure pushes the block (+x) from rest. The dummy
     // layer's path in the first step is the block at rest, so the block's departure is +x and
     // the springs pull back; the load itself is the same (the fluid steps first).
-    BlobAgainstBlock a, b;
-    CoupledStepper plain(a.fluid, a.solid, makeScheme("zhang2019"), 1.0, false);
-    CoupledStepper sprung(b.fluid, b.solid, makeScheme("zhang2019"), 1.0, false);
-    sprung.setInterfaceStiffness(20.0);
-    plain.initialise();
-    sprung.initialise();
+    PlainAndSprung p(20.0);
+    const BlobAgainstBlock &a = p.a, &b = p.b;
     const Real dt = a.fluid.stableTimeStep();
+    CoupledStepper &plain = p.plain, &sprung = p.sprung;
     const CoupledStepReport ra = plain.step(dt), rb = sprung.step(dt);
     ASSERT_GT(ra.loadOnSolid.x(), 0.0);
     EXPECT_EQ(ra.loadOnSolid, rb.loadOnSolid);
