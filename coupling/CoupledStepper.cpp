@@ -186,7 +186,6 @@ void CoupledStepper::interfaceSprings(CoupledStepReport& r) {
     const WendlandC2& W = fluid_.kernel();
     const std::size_t n = s.size();
     springK_.resize(n);
-    layerVelocity_.assign(meanVelocity_.begin(), meanVelocity_.end());
     const Real tau = fluid_.acousticTimeScale();
     const Real scale = stiffness_ * fluid_.parameters().rho0 / (tau * tau);
     Real omegaMax = 0.0;
@@ -222,7 +221,8 @@ void CoupledStepper::subSteps(Real t0, Real dts, CoupledStepReport& r) {
     for (int k = 0; k < r.subSteps; ++k) {
         if (External) external_->evaluate(t0 + k * dts, s, externalForce_);
         // The springs act on the solid's departure from the path the dummy layer was given in
-        // this fluid step (x0 + t v_layer), which the water has not yet answered.
+        // this fluid step (x0 + t v_layer; v_layer is meanVelocity_, renewed only after the
+        // sub-steps), which the water has not yet answered.
         const Real t = k * dts;
         for (std::size_t i = 0; i < n; ++i) {
             Vec f = load_[i];
@@ -231,7 +231,7 @@ void CoupledStepper::subSteps(Real t0, Real dts, CoupledStepReport& r) {
                 r.externalOnSolid += externalForce_[i];
             }
             if (Springs) {
-                const Vec spring = -springK_[i] * (s.position[i] - x0_[i] - t * layerVelocity_[i]);
+                const Vec spring = -springK_[i] * (s.position[i] - x0_[i] - t * meanVelocity_[i]);
                 springForce_[i] = spring;
                 springSum_[i] += spring;
                 f += spring;

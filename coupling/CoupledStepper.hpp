@@ -165,7 +165,6 @@ class CoupledStepper {
     Real massPerArea_ = 0.0;     ///< m_s, the lightest body's mass per unit interface area
     Real stiffness_ = 0.0;       ///< β of setInterfaceStiffness (0: off)
     Field<Real> springK_;        ///< k_i of this step (setInterfaceStiffness)
-    Field<Vec> layerVelocity_;   ///< the velocity the layer moved with in this fluid step
     Field<Vec> springForce_;     ///< the springs' force in one sub-step
     Field<Vec> springSum_;       ///< per particle: Σ over the sub-steps of the springs' force
     Field<Real> springWork_;     ///< per particle: the springs' work over the sub-steps
