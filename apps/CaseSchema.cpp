@@ -48,6 +48,11 @@ const std::vector<KeySpec>& caseSchema() {
          "skin of the solid's neighbour lists, a fraction of the kernel support in [0, 1] "
          "(default 0: rebuilt every step; > 0: Verlet lists in index order, rebuilt when a "
          "particle has moved half the skin; results do not depend on its value)"},
+        {"solid.pairs", false,
+         "pairs of the solid's viscosity and the source of its density, "
+         "solid.momentum_form = total_lagrangian only: current (default: lists of the current "
+         "configuration, density by continuity) | reference (the reference pairs at the current "
+         "positions, density m / (V0 det F): no neighbour search in the sub-steps)"},
         {"solid.gravity", false,
          "body acceleration of the solid [m/s^2], one number per axis (default 0 0)"},
         {"solid.artificial_stress", false,

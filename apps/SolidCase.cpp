@@ -87,6 +87,16 @@ SolidParameters readParameters(const CaseConfig& c) {
         c.fail("solid.velocity_gradient",
                "needs solid.momentum_form = z19 (total_lagrangian and sfdi_adjoint are the adjoint "
                "of the SFDI gradient)");
+    const std::string pairs = c.text("solid.pairs", "current");
+    if (pairs == "current")
+        p.pairs = SolidPairs::Current;
+    else if (pairs == "reference")
+        p.pairs = SolidPairs::Reference;
+    else
+        c.fail("solid.pairs", "unknown choice; allowed: current reference");
+    if (p.pairs == SolidPairs::Reference && p.momentumForm != MomentumForm::TotalLagrangian)
+        c.fail("solid.pairs", "reference needs solid.momentum_form = total_lagrangian (the only "
+                              "form that has reference pairs)");
     p.gravity = c.vec("solid.gravity", Vec::Zero());
     p.validate(); // every member is range-checked above; this guards the remaining defaults
     return p;

@@ -43,6 +43,24 @@ enum class MomentumForm {
     TotalLagrangian,
 };
 
+/// Which pairs MomentumForm::TotalLagrangian's viscosity (and XSPH) sum over, and where its
+/// density comes from.
+enum class SolidPairs {
+    /// Lists of the current configuration, rebuilt as the particles move (every step, or with
+    /// SolidParameters::neighbourSkin when a particle has moved half the skin); the density
+    /// integrates the continuity equation Z19 (1) over them. The default.
+    Current,
+    /// The reference pairs the TL sums already hold, evaluated with the current positions and
+    /// velocities (a pair that has moved beyond 2h adds an exact zero); the density is
+    /// ρ_i = m_i / (V⁰_i J_i), J_i = det F_i, the TL reading of mass conservation. No
+    /// current-configuration list is ever built, so a sub-step has no neighbour search and no
+    /// continuity sum. It differs from Current only by pairs that come within 2h of each other
+    /// from beyond it (their viscosity is left out) and by the density's discretisation
+    /// (docs/PERFORMANCE.md, "Reference pairs for the solid"). Same validity as TL itself: the
+    /// reference neighbourhoods must stay neighbourhoods. Not in Z19.
+    Reference,
+};
+
 /// Constitutive law of the solid.
 enum class ConstitutiveLaw {
     /// Hypo-elastic Hooke's law with the Jaumann rate, Z19 (6)–(10) (HookeJaumann.hpp): the
@@ -115,6 +133,9 @@ struct SolidParameters {
     /// add exact zeros, so the results do not depend on the skin or on when the lists were
     /// rebuilt, only on the index order (round-off against skin 0).
     Real neighbourSkin = 0.0;
+    /// MomentumForm::TotalLagrangian only: the pairs of the viscosity and the density's source
+    /// (SolidPairs). With Reference the skin above has nothing to act on.
+    SolidPairs pairs = SolidPairs::Current;
     /// Body acceleration [m/s²].
     Vec gravity = Vec::Zero();
     /// Watchdog: density must stay within [densityMin, densityMax] × ρ0.
@@ -149,6 +170,9 @@ struct SolidParameters {
                              "need 'velocityGradient' = Sfdi (they are the adjoint of that "
                              "operator)");
         check(densityMax > 1.0, "densityMax", densityMax, "> 1 (fraction of rho0)");
+        if (pairs == SolidPairs::Reference && momentumForm != MomentumForm::TotalLagrangian)
+            throw InputError("solid parameter 'pairs' = Reference needs 'momentumForm' = "
+                             "TotalLagrangian (the only form that has reference pairs)");
         if (law == ConstitutiveLaw::SaintVenantKirchhoff &&
             momentumForm != MomentumForm::TotalLagrangian)
             throw InputError("solid parameter 'law' = SaintVenantKirchhoff needs 'momentumForm' = "

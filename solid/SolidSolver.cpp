@@ -189,6 +189,8 @@ void SolidSolver::prepareParticle(std::size_t i) {
         p_.stress[i] = s.cauchy;
         p_.stressZZ[i] = s.zz;
     }
+    // SolidPairs::Reference: mass conservation in the reference configuration, ρ = m / (V⁰ J).
+    if (referencePairs()) p_.density[i] = p_.mass[i] / (refVolume_[i] * F.determinant());
     const Real rho = p_.density[i];
     if (params_.momentumForm == MomentumForm::Z19) stressOverRho2_[i] = p_.stress[i] / (rho * rho);
     if (params_.artificialStressEpsilon > 0.0)
@@ -228,7 +230,7 @@ Vec SolidSolver::internalAcceleration(std::size_t i) const {
     const Vec vi = laggedVelocity_[i];
     const Real rhoi = p_.density[i];
     Vec a = Vec::Zero();
-    for (Index j : list_.of(i)) {
+    for (Index j : pairsOf(i)) {
         const Vec rij = xi - p_.position[j];
         // Monaghan (1992) viscosity on approaching pairs only (NUMERICS §2).
         const Real vr = (vi - laggedVelocity_[j]).dot(rij);
@@ -309,7 +311,7 @@ void SolidSolver::restore(const SolidSolverState& s) {
     time_ = s.time;
     steps_ = s.steps;
     ratesValid_ = s.ratesValid;
-    if (!ratesValid_) return;
+    if (!ratesValid_ || referencePairs()) return;
     // The same grid and lists the last step built at these positions (one thread builds the
     // same lists as a team).
     list_.prepare(1, n);
@@ -386,7 +388,7 @@ template <bool Xsph> void SolidSolver::driftRates(std::size_t i) {
     const std::span<const Vec> x = midPosition_;
     const std::span<const Vec> v = p_.velocity;
     const VelocityGradient gradientChoice = params_.velocityGradient;
-    const auto nb = list_.of(i);
+    const auto nb = pairsOf(i);
     // Continuity (Z19 (1)): Dρ_i/Dt = ρ_i Σ_j V_j v_ij·∇_i W_ij = ρ_i c_i;
     // XSPH (Z19 (18)): ε̄ Σ_j V_j (v_j − v_i) W_ij;
     // kernel velocity gradient B_i = Σ_j V_j (v_j − v_i) ⊗ ∇_i W_ij and its renormalisation
@@ -399,7 +401,10 @@ template <bool Xsph> void SolidSolver::driftRates(std::size_t i) {
     Real c = 0.0;
     Vec dv = Vec::Zero();
     Mat B = Mat::Zero(), A = Mat::Zero();
-    for (Index j : nb) {
+    // With the reference pairs the density comes from J (prepareParticle): the loop is needed
+    // for XSPH only.
+    const bool pairLoop = !referencePairs() || Xsph;
+    for (Index j : pairLoop ? nb : std::span<const Index>()) {
         const Vec rij = xi - x[j];
         const Real r = rij.norm();
         const Real Vj = volume_[j];
@@ -456,9 +461,12 @@ void SolidSolver::advanceParticle(std::size_t i, Real dt) {
     p_.spin[i] = HookeJaumann::spin(L);
     if (params_.law == ConstitutiveLaw::HookeJaumann)
         hooke_.advance(p_.stress[i], p_.stressZZ[i], L, dt);
-    // Implicit midpoint of Dρ/Dt = ρ c: time-symmetric, second order.
-    const Real q = halfDt * continuity_[i];
-    p_.density[i] *= (1.0 + q) / (1.0 - q);
+    // Implicit midpoint of Dρ/Dt = ρ c: time-symmetric, second order (with the reference
+    // pairs ρ follows J instead, in prepareParticle).
+    if (!referencePairs()) {
+        const Real q = halfDt * continuity_[i];
+        p_.density[i] *= (1.0 + q) / (1.0 - q);
+    }
     if (!p_.clamped[i]) p_.position[i] += dt * (p_.velocity[i] + xsphVelocity_[i]);
 }
 
@@ -480,8 +488,8 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
         for (std::size_t i = 0; i < n; ++i)
             if (p_.clamped[i]) p_.velocity[i].setZero();
         laggedVelocity_.assign(p_.velocity.begin(), p_.velocity.end());
-        grid_.build(p_.position, listRadius());
-        computeAcceleration(true); // on one thread, once
+        if (!referencePairs()) grid_.build(p_.position, listRadius());
+        computeAcceleration(!referencePairs()); // on one thread, once
         ratesValid_ = true;
     }
     const Real halfDt = 0.5 * dt;
@@ -491,7 +499,7 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
     // Verlet lists: rebuilt when a particle has moved half the skin from where they were
     // built; two particles then cannot have closed in from beyond the list radius to within
     // the support 2h.
-    const bool verlet = params_.neighbourSkin > 0.0;
+    const bool verlet = !referencePairs() && params_.neighbourSkin > 0.0;
     const Real halfSkin = 0.5 * params_.neighbourSkin * kernel_.support();
     const Real moveLimit2 = halfSkin * halfSkin;
     // shared by the region's threads: the largest squared displacement from where the lists were
@@ -565,7 +573,7 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
         {
             time_ += dt;
             ++steps_;
-            rebuild = !verlet || !(movedEnd2 <= moveLimit2);
+            rebuild = !referencePairs() && (!verlet || !(movedEnd2 <= moveLimit2));
             // The check comes before the neighbour search sees a bad position; the grid is one
             // O(n) counting sort, and throws for a runaway particle (rethrown after the region).
             if (badParticle_ == n && !gridError_ && rebuild) {

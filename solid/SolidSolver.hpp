@@ -149,6 +149,11 @@ class SolidSolver {
     /// The current-configuration list at `x` (grid_ built on x), and, for Verlet lists, where
     /// it was built. Work-shared, ends without a barrier.
     void buildList(std::span<const Vec> x);
+    bool referencePairs() const { return params_.pairs == SolidPairs::Reference; }
+    /// The pairs of particle i's viscosity, XSPH and continuity sums (SolidPairs).
+    std::span<const Index> pairsOf(std::size_t i) const {
+        return referencePairs() ? refList_.of(i) : list_.of(i);
+    }
     /// Radius of the current-configuration lists: 2h (1 + neighbourSkin).
     Real listRadius() const { return kernel_.support() * (1.0 + params_.neighbourSkin); }
     /// Fold one thread's largest squared displacement into `shared` (from a parallel region).

@@ -234,3 +234,18 @@ TEST(SolidCli, BlowUpStopsWithExitOneAndKeepsSnapshots) {
     json << report.rdbuf();
     EXPECT_NE(json.str().find("\"status\": \"failed: "), std::string::npos) << json.str();
 }
+
+TEST(SolidCli, SolidPairsTakesItsTwoChoicesAndNeedsTheTotalLagrangianForm) {
+    floe::test::TempDir tmp;
+    const fs::path out = tmp.path() / "out";
+    const auto f = writeCase(tmp.path(), tinyPlate(out));
+    const Result ok = run("run " + f.string() + " --no-progress --no-plots --solid.pairs=reference");
+    EXPECT_EQ(ok.code, 0) << ok.output;
+    const fs::path bad = tmp.path() / "bad";
+    const std::string badOut = " --output.dir=" + bad.string();
+    expectInputError(run("run " + f.string() + badOut + " --solid.pairs=both"), bad,
+                     {"command line", "solid.pairs", "current reference"});
+    expectInputError(run("run " + f.string() + badOut +
+                         " --solid.pairs=reference --solid.momentum_form=z19"),
+                     bad, {"solid.pairs", "total_lagrangian"});
+}
