@@ -435,7 +435,9 @@ void Simulation::summarise(io::RunReport& r, RunSummary& s, Real tReached, long 
         r.set("seconds_boundary_pressure", t.boundary);
         r.set("seconds_force_loops", t.forces);
         r.set("seconds_integration", t.integrate);
+        r.set("fluid_list_rebuilds", fluid_->neighbourRebuilds());
     }
+    if (solid_) r.set("solid_list_builds", solid_->listBuilds());
     if (solid_ && !coupling_) {
         r.set("kinetic_energy", solid_->kineticEnergy());
         r.set("elastic_energy", solid_->elasticEnergy());

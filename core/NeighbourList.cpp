@@ -27,17 +27,26 @@ void NeighbourList::buildImpl(std::span<const Vec> targets, std::span<const Vec>
         const int t = omp_get_thread_num();
         const int nth = omp_get_num_threads();
         const std::size_t begin = n * t / nth, end = n * (t + 1) / nth;
+        // Every candidate is written and the count advances only for the accepted ones (no
+        // branch to mispredict: about half the candidates fail the distance test, at random),
+        // so the buffer keeps room for one target's worth of candidates (at most all the
+        // sources) beyond what is used; it grows rarely, and never once the lists have settled.
         Field<Index>& buf = threadBuffers_[t];
-        buf.clear();
+        const std::size_t room = sources.size();
+        std::size_t used = 0;
         for (std::size_t i = begin; i < end; ++i) {
+            if (buf.size() < used + room) buf.resize(2 * (used + room));
+            Index* out = buf.data();
             const Vec xi = targets[i];
-            const std::size_t before = buf.size();
+            const std::size_t before = used;
             // Candidates come in cell order, and in index order within a cell, so each list's
             // order (hence every summation order) is the same whatever the thread count.
             grid.forEachCandidate(xi, [&](Index j) {
-                if (accept(i, j) && (xi - sources[j]).squaredNorm() < r2max) buf.push_back(j);
+                out[used] = j;
+                used += static_cast<std::size_t>(accept(i, j)) &
+                        static_cast<std::size_t>((xi - sources[j]).squaredNorm() < r2max);
             });
-            offsets_[i + 1] = buf.size() - before;
+            offsets_[i + 1] = used - before;
         }
 #pragma omp barrier
 #pragma omp single
@@ -46,9 +55,8 @@ void NeighbourList::buildImpl(std::span<const Vec> targets, std::span<const Vec>
                 offsets_[i + 1] += offsets_[i];
             neighbours_.resize(offsets_[n]);
         }
-        if (!buf.empty())
-            std::memcpy(neighbours_.data() + offsets_[begin], buf.data(),
-                        buf.size() * sizeof(Index));
+        if (used > 0)
+            std::memcpy(neighbours_.data() + offsets_[begin], buf.data(), used * sizeof(Index));
     }
 }
 

@@ -239,8 +239,18 @@ TEST(SolidCli, SolidPairsTakesItsTwoChoicesAndNeedsTheTotalLagrangianForm) {
     floe::test::TempDir tmp;
     const fs::path out = tmp.path() / "out";
     const auto f = writeCase(tmp.path(), tinyPlate(out));
-    const Result ok = run("run " + f.string() + " --no-progress --no-plots --solid.pairs=reference");
-    EXPECT_EQ(ok.code, 0) << ok.output;
+    auto listBuilds = [&](const std::string& extra) {
+        const Result r = run("run " + f.string() + " --no-progress --no-plots" + extra);
+        EXPECT_EQ(r.code, 0) << r.output;
+        std::ifstream report(out / "run.json");
+        std::stringstream json;
+        json << report.rdbuf();
+        return jsonNumber(json.str(), "solid_list_builds");
+    };
+    // run.json counts the current-configuration list builds: one per step by default, none
+    // with the reference pairs
+    EXPECT_GT(listBuilds(""), 10.0);
+    EXPECT_EQ(listBuilds(" --solid.pairs=reference"), 0.0);
     const fs::path bad = tmp.path() / "bad";
     const std::string badOut = " --output.dir=" + bad.string();
     expectInputError(run("run " + f.string() + badOut + " --solid.pairs=both"), bad,
