@@ -12,7 +12,8 @@
 /// (team_steps: the fraction of steps it ran on the team). Reports solid particle-steps per
 /// second of wall time (items_per_second) and the process CPU time per step;
 /// solidGateStepSkin the same with Verlet lists of skin 0, 2, 5 and 10 % of the kernel support
-/// (list_builds_per_step: how often they were rebuilt). Run:
+/// (list_builds_per_step: how often they were rebuilt); solidGateStepReference the default
+/// against SolidPairs::Reference (the viscosity over the reference pairs, no list). Run:
 ///   build/release/bench/bench_solid_step --benchmark_filter=solidGateStep
 ///     --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 
@@ -88,6 +89,7 @@ void gateStep(benchmark::State& state, SolidSolver::ThreadPolicy policy) {
     parameters.alpha = 0.1;
     parameters.gravity[kUp] = -g;
     parameters.neighbourSkin = 0.01 * static_cast<Real>(state.range(2));
+    parameters.pairs = state.range(3) != 0 ? SolidPairs::Reference : SolidPairs::Current;
     SolidSolver solver(std::move(particles), material, dx, parameters);
     solver.setThreadPolicy(policy);
     const Real dt = solver.stableTimeStep();
@@ -122,16 +124,16 @@ void solidGateStepAdaptive(benchmark::State& state) {
 } // namespace
 
 BENCHMARK(solidGateStepAdaptive)
-    ->ArgsProduct({{8, 11}, {2}, {0}})
-    ->ArgNames({"layers", "threads", "skin_percent"})
+    ->ArgsProduct({{8, 11}, {2}, {0}, {0}})
+    ->ArgNames({"layers", "threads", "skin_percent", "reference_pairs"})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
 BENCHMARK(solidGateStep)
-    ->ArgsProduct({{3, 8, 11}, {1, 2}, {0}})
-    ->ArgNames({"layers", "threads", "skin_percent"})
+    ->ArgsProduct({{3, 8, 11}, {1, 2}, {0}, {0}})
+    ->ArgNames({"layers", "threads", "skin_percent", "reference_pairs"})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0)
     ->MeasureProcessCPUTime() // the CPU column: both threads' CPU time, which load inflates less
@@ -141,8 +143,18 @@ BENCHMARK(solidGateStep)
 // rebuild at every step (skin 0).
 BENCHMARK(solidGateStep)
     ->Name("solidGateStepSkin")
-    ->ArgsProduct({{8}, {1, 2}, {0, 2, 5, 10}})
-    ->ArgNames({"layers", "threads", "skin_percent"})
+    ->ArgsProduct({{8}, {1, 2}, {0, 2, 5, 10}, {0}})
+    ->ArgNames({"layers", "threads", "skin_percent", "reference_pairs"})
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// The current-configuration lists (rebuilt every step) against the reference pairs.
+BENCHMARK(solidGateStep)
+    ->Name("solidGateStepReference")
+    ->ArgsProduct({{8}, {1, 2}, {0}, {0, 1}})
+    ->ArgNames({"layers", "threads", "skin_percent", "reference_pairs"})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0)
     ->MeasureProcessCPUTime()
