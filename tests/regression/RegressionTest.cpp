@@ -15,6 +15,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -225,6 +226,40 @@ TEST(Regression, OscillatingPlateFourLayersPeriodAndEnergy) {
     EXPECT_LT(ratio, 1.21);
     ASSERT_GT(e.front(), 0.0);
     EXPECT_LT(std::abs(e.back() / e.front() - 1.0), 0.02);
+}
+
+TEST(Regression, OscillatingPlateReferencePairsKeepThePeriodAndEnergy) {
+    // The 4-layer plate of the test above, with and without solid.pairs = reference (the
+    // viscosity over the reference pairs, ρ from J, no current list): the period and the
+    // energy drift must be those of the default lists (at 8 layers they agree to 5 digits,
+    // docs/VALIDATION.md), and no list is built.
+    const floe::test::TempDir tmp("regression_plate_reference_pairs");
+    auto periodAndDrift = [&](const std::string& extra, const std::string& name) {
+        const fs::path out =
+            runCase(tmp, "oscillating_plate", "--case.dx=0.005 --case.t_end=1.5" + extra, name);
+        const Series s = readCsv(out / "probes.csv");
+        std::vector<double> t, y;
+        for (const auto& r : s.rows) {
+            t.push_back(r[0]);
+            y.push_back(r[s.column("tip_dy")]);
+        }
+        const std::size_t ce = s.column("energy");
+        std::stringstream json;
+        json << std::ifstream(out / "run.json").rdbuf();
+        const std::string text = json.str();
+        const bool noList = text.find("\"solid_list_builds\": 0") != std::string::npos;
+        return std::tuple{zeroCrossingPeriod(t, y), s.rows.back()[ce] / s.rows.front()[ce] - 1.0,
+                          noList};
+    };
+    const auto [tCurrent, dCurrent, listCurrent] = periodAndDrift("", "current");
+    const auto [tReference, dReference, listReference] =
+        periodAndDrift(" --solid.pairs=reference", "reference");
+    EXPECT_FALSE(listCurrent);
+    EXPECT_TRUE(listReference);
+    // Measured 2026-12-21: the same period to 5 digits (0.29825 s), drifts −0.60268 % and
+    // −0.60270 %. The viscosity is the whole drift: leaving it out would move it by 6e-3.
+    EXPECT_NEAR(tReference / tCurrent, 1.0, 5e-4);
+    EXPECT_NEAR(dReference, dCurrent, 5e-4);
 }
 
 TEST(Regression, ElasticGateOpensLikeTheExperimentAtFirst) {
