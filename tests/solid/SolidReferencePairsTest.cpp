@@ -3,6 +3,7 @@
 // density follows the continuity density of the default (SolidPairs::Current) under
 // compression; the motion is the default's to a small fraction of the displacement; bit for
 // bit on one and two threads and across a restart; refused with the updated-Lagrangian forms.
+#include "GatePlate.hpp"
 #include "SolidBytes.hpp"
 #include "solid/PlateBuilder.hpp"
 #include "solid/SolidSolver.hpp"
@@ -25,16 +26,10 @@ namespace {
 // above y = 40 mm squeezed together at `squeeze` m/s each, with gravity and a force on every
 // particle. On the lattice: the reference configuration is the initial one either way.
 SolidSolver gatePlate(SolidPairs pairs, Real sway, Real squeeze) {
-    const Real width = 0.005, height = 0.085, dx = width / 8;
-    const ElasticMaterial material(12.0e6, 0.4, 1100.0);
-    Vec lo = Vec::Zero(), hi = Vec::Zero();
-    lo[0] = 0.1;
-    hi[0] = 0.1 + width;
-    hi[kUp] = height;
-    SolidParticles particles = PlateBuilder::rectangle(lo, hi, dx, material.referenceDensity());
-    Vec clampLo = lo;
-    clampLo[kUp] = height - 0.006;
-    PlateBuilder::clamp(particles, Box{clampLo, hi});
+    using floe::test::GatePlate;
+    const Real height = GatePlate::height, dx = GatePlate::dx;
+    const ElasticMaterial material = GatePlate::material();
+    SolidParticles particles = GatePlate::particles();
     for (std::size_t i = 0; i < particles.size(); ++i) {
         if (particles.clamped[i]) continue;
         particles.velocity[i][0] = sway * (1.0 - particles.position[i][kUp] / height);

@@ -1,5 +1,6 @@
 // The solid step gives bit-for-bit the same particles on one thread and on two (the project's
 // promise for any thread count), and the team-built neighbour list is NeighbourList's.
+#include "GatePlate.hpp"
 #include "SolidBytes.hpp"
 #include "core/CellGrid.hpp"
 #include "core/NeighbourList.hpp"
@@ -28,16 +29,10 @@ namespace {
 // kParallelMin). Random velocities make
 // the particles cross cells and change neighbours during the run.
 SolidSolver gatePlate(const SolidParameters& parameters) {
-    const Real width = 0.005, height = 0.085, dx = width / 8;
-    const ElasticMaterial material(12.0e6, 0.4, 1100.0);
-    Vec lo = Vec::Zero(), hi = Vec::Zero();
-    lo[0] = 0.1;
-    hi[0] = 0.1 + width;
-    hi[kUp] = height;
-    SolidParticles particles = PlateBuilder::rectangle(lo, hi, dx, material.referenceDensity());
-    Vec clampLo = lo;
-    clampLo[kUp] = height - 0.006;
-    PlateBuilder::clamp(particles, Box{clampLo, hi});
+    using floe::test::GatePlate;
+    const Real dx = GatePlate::dx;
+    const ElasticMaterial material = GatePlate::material();
+    SolidParticles particles = GatePlate::particles();
     std::mt19937 rng(7);
     std::uniform_real_distribution<Real> u(-1.0, 1.0);
     for (std::size_t i = 0; i < particles.size(); ++i)

@@ -2,6 +2,7 @@
 // within the support whenever a sum reads them, and the results do not depend on the skin, on
 // when the lists were rebuilt, on the thread count or on a restart; against the rebuild at
 // every step (skin 0) they differ by the summation order only.
+#include "GatePlate.hpp"
 #include "SolidBytes.hpp"
 #include "solid/PlateBuilder.hpp"
 #include "solid/SolidSolver.hpp"
@@ -29,16 +30,10 @@ namespace {
 // every few tens of steps at a 2 % skin; random velocities of 0.2 m/s on top; gravity and a
 // force on every particle.
 SolidSolver gatePlate(const SolidParameters& parameters, Real sway = 1.0, Real squeeze = 0.0) {
-    const Real width = 0.005, height = 0.085, dx = width / 8;
-    const ElasticMaterial material(12.0e6, 0.4, 1100.0);
-    Vec lo = Vec::Zero(), hi = Vec::Zero();
-    lo[0] = 0.1;
-    hi[0] = 0.1 + width;
-    hi[kUp] = height;
-    SolidParticles particles = PlateBuilder::rectangle(lo, hi, dx, material.referenceDensity());
-    Vec clampLo = lo;
-    clampLo[kUp] = height - 0.006;
-    PlateBuilder::clamp(particles, Box{clampLo, hi});
+    using floe::test::GatePlate;
+    const Real height = GatePlate::height, dx = GatePlate::dx;
+    const ElasticMaterial material = GatePlate::material();
+    SolidParticles particles = GatePlate::particles();
     std::mt19937 rng(11);
     std::uniform_real_distribution<Real> u(-1.0, 1.0);
     for (std::size_t i = 0; i < particles.size(); ++i) {
