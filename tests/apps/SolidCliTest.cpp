@@ -255,7 +255,7 @@ TEST(SolidCli, SolidPairsTakesItsTwoChoicesAndNeedsTheTotalLagrangianForm) {
     const std::string badOut = " --output.dir=" + bad.string();
     expectInputError(run("run " + f.string() + badOut + " --solid.pairs=both"), bad,
                      {"command line", "solid.pairs", "current reference"});
-    expectInputError(run("run " + f.string() + badOut +
-                         " --solid.pairs=reference --solid.momentum_form=z19"),
-                     bad, {"solid.pairs", "total_lagrangian"});
+    expectInputError(
+        run("run " + f.string() + badOut + " --solid.pairs=reference --solid.momentum_form=z19"),
+        bad, {"solid.pairs", "total_lagrangian"});
 }

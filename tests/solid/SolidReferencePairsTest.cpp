@@ -48,7 +48,7 @@ struct PlateRun {
 };
 
 PlateRun run(SolidPairs pairs, int steps, int threads = 1, Real sway = 0.5, Real squeeze = 0.5,
-        SolidSolver::ThreadPolicy policy = SolidSolver::ThreadPolicy::Team) {
+             SolidSolver::ThreadPolicy policy = SolidSolver::ThreadPolicy::Team) {
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
     SolidSolver solver = gatePlate(pairs, sway, squeeze);
@@ -141,9 +141,9 @@ TEST(SolidReferencePairs, MovesAsTheCurrentPairsDo) {
 TEST(SolidReferencePairs, IsBitIdenticalOnOneAndTwoThreads) {
     const PlateRun one = run(SolidPairs::Reference, 100, 1);
     expectBitIdentical(one.end, run(SolidPairs::Reference, 100, 2).end);
-    expectBitIdentical(one.end, run(SolidPairs::Reference, 100, 2, 0.5, 0.5,
-                                    SolidSolver::ThreadPolicy::Adaptive)
-                                    .end);
+    expectBitIdentical(
+        one.end,
+        run(SolidPairs::Reference, 100, 2, 0.5, 0.5, SolidSolver::ThreadPolicy::Adaptive).end);
 }
 
 TEST(SolidReferencePairs, RestoreContinuesBitForBit) {
