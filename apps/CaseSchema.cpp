@@ -176,6 +176,11 @@ const std::vector<KeySpec>& caseSchema() {
          "coupling's added-mass limit (see coupling.cfl) so that fluid.cfl can go to 0.6-0.8; "
          "not momentum-exact (run.json: interface_spring_impulse_relative). 0 (default): off; "
          "20 recommended (docs/PERFORMANCE.md)"},
+        {"coupling.spring_reaction", false,
+         "coupled mode, with coupling.interface_stiffness: true hands the springs' impulse on "
+         "each solid particle back to the water around it at the end of each step (in the "
+         "kernel shares the springs were weighted by), so the interface stays momentum-exact "
+         "per step; false (default): the springs act on the solid only"},
         {"coupling.two_sided_dummies", false,
          "coupled mode: true gives each ice dummy a front and a back pressure, each from the "
          "fluid on its own side, so fluid on one face of a solid thinner than the fluid kernel's "

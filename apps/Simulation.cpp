@@ -165,6 +165,7 @@ void Simulation::assemble(FluidSetup& fluid, SolidSetup& solid) {
                                                      relaxation_, twoSided_, bodies_);
         coupling_->setExternalLoads(&loads_.loads);
         coupling_->setInterfaceStiffness(interfaceStiffness_);
+        coupling_->setSpringReaction(springReaction_);
         if (massPerArea_ > 0.0) {
             coupling_->setAddedMassLimit(couplingCfl_, massPerArea_);
             // The step the run will take, in the added-mass number (the stepper's formula).
@@ -214,6 +215,7 @@ void Simulation::buildCoupling(const CaseConfig& c, FluidSetup& fluid, SolidSetu
                           "a factor in [0, 1] (0: no added-mass limit on the step)");
     interfaceStiffness_ = c.real("coupling.interface_stiffness", interfaceStiffness_, 0.0, 100.0,
                                  "a factor in [0, 100] (0: off; 20 recommended)");
+    springReaction_ = c.boolean("coupling.spring_reaction", springReaction_);
     // The interface's mass per unit area, for the added-mass limit: a plate's density times
     // its thickness (its shorter side); the lightest plate sets it.
     massPerArea_ = 0.0;
@@ -363,6 +365,7 @@ void Simulation::describe(io::RunReport& r, int threads) const {
         r.set("two_sided_dummies", twoSided_);
         r.set("coupling_cfl", couplingCfl_);
         r.set("coupling_interface_stiffness", interfaceStiffness_);
+        r.set("coupling_spring_reaction", springReaction_);
         r.set("interface_mass_per_area", massPerArea_);
         r.set("added_mass_number", addedMassNumber());
     }

@@ -163,6 +163,7 @@ class Simulation {
     /// ω_c Δt of the fluid's own step factor (coupled runs with a plate).
     Real addedMassNumber() const;
     Real interfaceStiffness_ = 0.0;   ///< coupling.interface_stiffness β (0: off)
+    bool springReaction_ = false;     ///< coupling.spring_reaction
     Vec springImpulse_ = Vec::Zero(); ///< Σ (the interface springs' force) Δt [N s/m]
     Real couplingCfl_ = 0.0;          ///< coupling.cfl: the added-mass step factor (0: none)
     Real massPerArea_ = 0.0;          ///< the lightest plate's ρ_s × thickness [kg/m²]

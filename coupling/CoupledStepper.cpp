@@ -169,6 +169,7 @@ CoupledStepReport CoupledStepper::step(Real dt) {
     const double w3 = omp_get_wtime();
 
     advanceSolid(t0, dt, r);
+    if (stiffness_ > 0.0 && springReaction_) springReaction(dt / r.subSteps, r);
     clock_.advance(dt, r.subSteps);
     const double w4 = omp_get_wtime();
     interfaceSeconds_ += (w1 - w0) + (w3 - w2);
@@ -189,12 +190,32 @@ void CoupledStepper::interfaceSprings(CoupledStepReport& r) {
     const Real tau = fluid_.acousticTimeScale();
     const Real scale = stiffness_ * fluid_.parameters().rho0 / (tau * tau);
     Real omegaMax = 0.0;
+    if (springReaction_) {
+        reactionStart_.assign(1, 0);
+        reactionIndex_.clear();
+        reactionId_.clear();
+        reactionShare_.clear();
+        reordersAtStart_ = fluid_.reorders();
+    }
     for (std::size_t i = 0; i < n; ++i) {
         Real w = 0.0;
-        for (const Index j : solidToFluid_.of(i))
-            w += f.mass[j] / f.density[j] * W.W((s.position[i] - f.position[j]).norm());
+        const std::size_t first = reactionShare_.size();
+        for (const Index j : solidToFluid_.of(i)) {
+            const Real vw = f.mass[j] / f.density[j] * W.W((s.position[i] - f.position[j]).norm());
+            w += vw;
+            if (springReaction_ && vw > 0.0) {
+                reactionIndex_.push_back(j);
+                reactionId_.push_back(fluid_.ids()[j]);
+                reactionShare_.push_back(vw);
+            }
+        }
         springK_[i] = s.clamped[i] ? 0.0 : scale * s.volume(i) * w;
         omegaMax = std::max(omegaMax, std::sqrt(springK_[i] / s.mass[i]));
+        if (springReaction_) {
+            for (std::size_t e = first; e < reactionShare_.size(); ++e)
+                reactionShare_[e] /= w;
+            reactionStart_.push_back(reactionShare_.size());
+        }
     }
     // The springs are integrated explicitly in the sub-steps: keep ω_k Δt_s to 0.5 (an
     // oscillator's leapfrog is stable to 2) so they never set a stability limit of their own.
@@ -257,9 +278,36 @@ void CoupledStepper::subSteps(Real t0, Real dts, CoupledStepReport& r) {
         r.springOnSolid /= count;
         // The springs are the water's answer felt a step early, on the solid only: they count
         // in the interface's momentum imbalance (their net impulse over a run is small,
-        // docs/PERFORMANCE.md, but not zero).
+        // docs/PERFORMANCE.md, but not zero) unless their reaction reaches the water.
         r.momentumImbalance = (r.loadOnSolid + r.springOnSolid + r.loadOnFluid).norm() * r.dt;
     }
+}
+
+void CoupledStepper::springReaction(Real dts, CoupledStepReport& r) {
+    // The water receives −J_i, the springs' impulse on solid particle i over the step, in the
+    // kernel shares that made k_i: the springs become a pair force between i and the water
+    // around it, so Σ momentum is unchanged. The fluid step may have re-sorted the store; the
+    // targets are then found by their original ids. Serial, in particle order: the same sums
+    // for any thread count.
+    const bool resorted = fluid_.reorders() != reordersAtStart_;
+    if (resorted) {
+        const Field<Index>& ids = fluid_.ids();
+        fluidIndexOfId_.resize(ids.size());
+        for (std::size_t k = 0; k < ids.size(); ++k)
+            fluidIndexOfId_[static_cast<std::size_t>(ids[k])] = static_cast<Index>(k);
+    }
+    const std::size_t n = solid_.particles().size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (springK_[i] == 0.0) continue;
+        const Vec impulse = -dts * springSum_[i];
+        for (std::size_t e = reactionStart_[i]; e < reactionStart_[i + 1]; ++e) {
+            const Index j = resorted ? fluidIndexOfId_[static_cast<std::size_t>(reactionId_[e])]
+                                     : reactionIndex_[e];
+            fluid_.applyImpulse(static_cast<std::size_t>(j), reactionShare_[e] * impulse);
+        }
+    }
+    r.loadOnFluid -= r.springOnSolid;
+    r.momentumImbalance = (r.loadOnSolid + r.springOnSolid + r.loadOnFluid).norm() * r.dt;
 }
 
 void CoupledStepper::advanceSolid(Real t0, Real dt, CoupledStepReport& r) {

@@ -107,10 +107,15 @@ class CoupledStepper {
     /// −k_i (x_i − x_i⁰ − t v_layer,i), k_i = β ρ_f V_i w_i / τ² (τ = h_f/(c_f + v_max), so
     /// ρ_f/τ² ≈ ρ_f c_f²/h_f², the water's stiffness per area over h_f), w_i = Σ_f V_f W_if the
     /// share of particle i's kernel in water (0 on dry and clamped particles). Not momentum-
-    /// exact: the springs' force is reported (CoupledStepReport::springOnSolid) and counted in
-    /// the momentum imbalance. The sub-steps are raised if needed so that √(k_i/m_i) Δt_s ≤ 0.5.
+    /// exact unless setSpringReaction: the springs' force is reported
+    /// (CoupledStepReport::springOnSolid) and counted in the momentum imbalance. The sub-steps are raised if needed so that √(k_i/m_i) Δt_s ≤ 0.5.
     /// 0 (default): off, bit for bit as without.
     void setInterfaceStiffness(Real beta) { stiffness_ = beta; }
+    /// With `on`, the springs' impulse on each solid particle over a fluid step is handed back
+    /// to the water around it at the step's end, −J_i V_f W_if / w_i to each fluid particle f
+    /// (the kernel shares the springs' k_i were taken from), so that the interface stays
+    /// momentum-exact per step with the springs (docs/NUMERICS.md, "Interface springs").
+    void setSpringReaction(bool on) { springReaction_ = on; }
     /// ω_c Δt of a step Δt by the formula above (the added-mass number).
     Real addedMassNumber(Real dt) const;
     Real interfaceMassPerArea() const { return massPerArea_; }
@@ -145,6 +150,8 @@ class CoupledStepper {
     /// k_i of setInterfaceStiffness for this step (lists fresh, before the fluid step); raises
     /// r.subSteps if the springs need it.
     void interfaceSprings(CoupledStepReport& r);
+    /// The springs' reaction on the water (setSpringReaction), after the sub-steps.
+    void springReaction(Real dts, CoupledStepReport& r);
 
     FluidSolver& fluid_;
     SolidSolver& solid_;
@@ -161,14 +168,23 @@ class CoupledStepper {
     Field<Vec> meanVelocity_;
     Field<Vec> meanAcceleration_; ///< relaxed (what the layer and the schemes see)
     Real relaxation_ = 1.0;
-    Real addedMassFactor_ = 0.0; ///< C_c (0: no limit)
-    Real massPerArea_ = 0.0;     ///< m_s, the lightest body's mass per unit interface area
-    Real stiffness_ = 0.0;       ///< β of setInterfaceStiffness (0: off)
-    Field<Real> springK_;        ///< k_i of this step (setInterfaceStiffness)
-    Field<Vec> springForce_;     ///< the springs' force in one sub-step
-    Field<Vec> springSum_;       ///< per particle: Σ over the sub-steps of the springs' force
-    Field<Real> springWork_;     ///< per particle: the springs' work over the sub-steps
-    Field<Vec> layerStart_;      ///< dummy positions at the start of the fluid step
+    Real addedMassFactor_ = 0.0;  ///< C_c (0: no limit)
+    Real massPerArea_ = 0.0;      ///< m_s, the lightest body's mass per unit interface area
+    Real stiffness_ = 0.0;        ///< β of setInterfaceStiffness (0: off)
+    Field<Real> springK_;         ///< k_i of this step (setInterfaceStiffness)
+    Field<Vec> springForce_;      ///< the springs' force in one sub-step
+    Field<Vec> springSum_;        ///< per particle: Σ over the sub-steps of the springs' force
+    Field<Real> springWork_;      ///< per particle: the springs' work over the sub-steps
+    bool springReaction_ = false; ///< setSpringReaction
+    /// The springs' reaction targets, per solid particle i the entries
+    /// [reactionStart_[i], reactionStart_[i+1]): fluid index and original id at the step's
+    /// start, and share V_f W_if / w_i.
+    std::vector<std::size_t> reactionStart_;
+    std::vector<Index> reactionIndex_, reactionId_;
+    std::vector<Real> reactionShare_;
+    std::vector<Index> fluidIndexOfId_; ///< current fluid index of each original id (re-sorts)
+    long long reordersAtStart_ = 0;
+    Field<Vec> layerStart_; ///< dummy positions at the start of the fluid step
     Real layerT0_ = 0.0;
     Field<Vec> load_;
     Field<Vec> extra_;

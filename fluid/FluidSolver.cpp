@@ -666,6 +666,7 @@ void FluidSolver::reorderByCell() {
     for (std::size_t k = 0; k < n; ++k)
         reorderIndex_[k] = id_[order[k]];
     id_.swap(reorderIndex_);
+    ++reorders_;
 }
 
 } // namespace floe

@@ -116,6 +116,11 @@ class FluidSolver {
     Real maxSpeed() const { return maxSpeed_; }
     /// Number of neighbour-list builds so far.
     long long neighbourRebuilds() const { return rebuilds_; }
+    /// Number of re-sorts of the store so far: ids() and every index change only then.
+    long long reorders() const { return reorders_; }
+    /// Gives particle i (current order) an impulse [N s/m in 2-D]: v_i += J / m_i. For forces
+    /// computed outside the step (the coupling's interface springs' reaction), between steps.
+    void applyImpulse(std::size_t i, const Vec& impulse) { p_.velocity[i] += impulse / p_.mass[i]; }
     Real maxAcceleration() const { return maxAccel_; }
 
   private:
@@ -187,6 +192,7 @@ class FluidSolver {
     static constexpr Real kSkin = 0.1;
     Field<Vec> builtPosition_;
     long long rebuilds_ = 0;
+    long long reorders_ = 0;
     Real maxSpeed_ = 0.0;
     Real maxAccel_ = 0.0;
     FluidTimers timers_;

@@ -425,6 +425,22 @@ TEST(CoupledCli, AddedMassNumberIsReportedWarnedAboutAndLimited) {
     EXPECT_EQ(number(jd, "coupling_interface_stiffness"), 20.0);
     EXPECT_GT(number(jd, "interface_spring_impulse_relative"), 0.0);
     EXPECT_GT(number(jd, "momentum_imbalance_relative"), 0.0);
+    EXPECT_NE(jd.find("\"coupling_spring_reaction\": false"), std::string::npos) << jd;
+    // With their reaction on the water the interface is momentum-exact again.
+    fs::create_directories(tmp.path() / "cr");
+    const fs::path rr = tmp.path() / "r";
+    const Result rrr = run("run " + writeCase(tmp.path() / "cr", tinyGate(rr)).string() +
+                           " --no-progress --no-plots --fluid.cfl=0.6 --case.t_end=0.0005"
+                           " --coupling.interface_stiffness=20 --coupling.spring_reaction=true");
+    ASSERT_EQ(rrr.code, 0) << rrr.output;
+    const std::string jr = json(rr);
+    EXPECT_NE(jr.find("\"coupling_spring_reaction\": true"), std::string::npos) << jr;
+    EXPECT_GT(number(jr, "interface_spring_impulse_relative"), 0.0);
+    EXPECT_LT(number(jr, "momentum_imbalance_relative"), 1e-12);
+    const Result bad = run("run " + writeCase(tmp.path() / "cr", tinyGate(rr)).string() +
+                           " --no-progress --no-plots --coupling.spring_reaction=maybe");
+    EXPECT_EQ(bad.code, 2) << bad.output;
+    EXPECT_NE(bad.output.find("coupling.spring_reaction"), std::string::npos) << bad.output;
     // fluid.cfl = 0.8: 0.66, beyond what whole runs verified with the springs.
     fs::create_directories(tmp.path() / "ce");
     const Result re =

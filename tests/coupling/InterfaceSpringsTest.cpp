@@ -1,7 +1,8 @@
 /// The interface springs (CoupledStepper::setInterfaceStiffness): off changes nothing; on, each
 /// solid particle's stiffness is β ρ_f V_i w_i / τ² with w_i its kernel share in water, the
 /// springs oppose the solid's departure from the dummy layer's path, count in the momentum
-/// imbalance, and raise the sub-steps when they are stiff.
+/// imbalance, and raise the sub-steps when they are stiff; with their reaction the water gets
+/// their impulse back, to the right particles across a re-sort of the fluid's store.
 
 #include "CouplingFixtures.hpp"
 #include "coupling/CoupledStepper.hpp"
@@ -118,4 +119,104 @@ TEST(InterfaceSprings, StiffSpringsRaiseTheSubSteps) {
     EXPECT_GT(r.subSteps, own);
     EXPECT_LE(omega * dt / r.subSteps, 0.5);
     EXPECT_GT(omega * dt / (r.subSteps - 1), 0.5);
+}
+
+namespace {
+
+Vec solidMomentum(const SolidParticles& s) {
+    Vec p = Vec::Zero();
+    for (std::size_t i = 0; i < s.size(); ++i)
+        p += s.mass[i] * s.velocity[i];
+    return p;
+}
+
+/// The blob against the block, with the fluid's store re-sorted every `reorder` steps (0: never
+/// after the first) and the water turning at `spin` rad/s about the blob's centre, so that its
+/// particles change cells and a re-sort changes their order.
+struct SprungBlob {
+    TaitEos eos{1000.0, 20.0};
+    FluidSolver fluid;
+    SolidSolver solid;
+    CoupledStepper stepper;
+    SprungBlob(bool reaction, int reorder, Real spin = 0.0)
+        : fluid(withReorder(reorder),
+                spinning(fluidBlock(0.0, 0.1, 0.0, 0.1, 0.01, eos, 0.0, 1.01), spin)),
+          solid(PlateBuilder::rectangle(vec2(0.1, 0.02), vec2(0.14, 0.08), 0.005, 1000.0),
+                ElasticMaterial(1e6, 0.3, 1000.0), 0.005, solidParams(0.0)),
+          stepper(fluid, solid, makeScheme("zhang2019"), 1.0, false) {
+        stepper.setInterfaceStiffness(20.0);
+        stepper.setSpringReaction(reaction);
+        stepper.initialise();
+    }
+    static FluidParameters withReorder(int reorder) {
+        FluidParameters p = fluidParams(0.01, 0.0);
+        p.reorderInterval = reorder;
+        return p;
+    }
+    static FluidParticles spinning(FluidParticles f, Real spin) {
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            const Vec r = f.position[i] - vec2(0.05, 0.05);
+            f.velocity[i] = spin * vec2(-r.y(), r.x());
+        }
+        return f;
+    }
+};
+
+} // namespace
+
+TEST(InterfaceSprings, TheirReactionOnTheWaterKeepsTheMomentumExact) {
+    // No gravity, no walls: water and block together keep their momentum (zero) when the
+    // interface is exact. The springs alone break that; with their reaction it holds to
+    // round-off at every step, and the block moves exactly as without the reaction.
+    SprungBlob alone(false, 0), paired(true, 0);
+    const Real dt = alone.fluid.stableTimeStep();
+    Real loadScale = 0.0;
+    for (int k = 0; k < 5; ++k) {
+        const CoupledStepReport ra = alone.stepper.step(dt), rb = paired.stepper.step(dt);
+        ASSERT_GT(rb.springOnSolid.norm(), 1e-3 * rb.loadOnSolid.norm());
+        loadScale = std::max(loadScale, rb.loadOnSolid.norm() * dt);
+        EXPECT_LT(rb.momentumImbalance, 1e-12 * loadScale) << k;
+        EXPECT_GT(ra.momentumImbalance, 1e-3 * loadScale) << k;
+        const Vec total =
+            momentum(paired.fluid.particles()) + solidMomentum(paired.solid.particles());
+        EXPECT_LT(total.norm(), 1e-12 * loadScale) << k;
+        const Vec without =
+            momentum(alone.fluid.particles()) + solidMomentum(alone.solid.particles());
+        EXPECT_GT(without.norm(), 1e-4 * loadScale) << k;
+    }
+    // The first step's block is the same: the reaction reaches the water after the sub-steps.
+    SprungBlob a(false, 0), b(true, 0);
+    a.stepper.step(dt);
+    b.stepper.step(dt);
+    for (std::size_t i = 0; i < a.solid.particles().size(); ++i)
+        EXPECT_EQ(a.solid.particles().position[i], b.solid.particles().position[i]) << i;
+}
+
+TEST(InterfaceSprings, TheirReactionFindsItsParticlesAfterTheFluidIsResorted) {
+    // Two copies, the same but for one re-sorting its store at the end of step 40 (the other
+    // never after its start): until then they are the same bit for bit, and in step 40 the
+    // reaction reaches the water after the re-sort. Found by their original ids, the particles
+    // of both must then have the same velocities bit for bit: the impulses went to the particles
+    // they were weighted for, not to those that took their places in the store.
+    const int steps = 40;
+    SprungBlob still(true, 0, 15.0), sorted(true, steps, 15.0);
+    const Real dt = still.fluid.stableTimeStep();
+    const long long sorts = sorted.fluid.reorders();
+    for (int k = 0; k < steps; ++k) {
+        const CoupledStepReport r = still.stepper.step(dt);
+        sorted.stepper.step(dt);
+        ASSERT_GT(r.springOnSolid.norm(), 0.0);
+    }
+    ASSERT_EQ(sorted.fluid.reorders(), sorts + 1);
+    const FluidParticles &a = still.fluid.particles(), &b = sorted.fluid.particles();
+    std::vector<std::size_t> indexOf(a.size());
+    for (std::size_t k = 0; k < a.size(); ++k)
+        indexOf[static_cast<std::size_t>(still.fluid.ids()[k])] = k;
+    std::size_t moved = 0;
+    for (std::size_t k = 0; k < b.size(); ++k) {
+        const std::size_t j = indexOf[static_cast<std::size_t>(sorted.fluid.ids()[k])];
+        EXPECT_EQ(b.velocity[k], a.velocity[j]) << k;
+        moved += (j != k);
+    }
+    EXPECT_GT(moved, 0u); // the re-sort did change the order
 }
