@@ -308,7 +308,10 @@ def archive_run(case, out, folder, gauges=None):
     for seg in segments(out):
         target = os.path.join(tmp, os.path.basename(seg))
         os.makedirs(target)
-        shutil.copyfile(os.path.join(seg, "run.json"), os.path.join(target, "run.json"))
+        # a segment killed outright (the machine's session cut) wrote no run.json; the one
+        # resumed from it names it, which is all the joining of probes and gauges needs
+        if os.path.isfile(os.path.join(seg, "run.json")):
+            shutil.copyfile(os.path.join(seg, "run.json"), os.path.join(target, "run.json"))
         probes = fp.read_probes(seg, whole=False)
         missing = [n for n in names if n not in probes]
         if missing:
@@ -320,8 +323,10 @@ def archive_run(case, out, folder, gauges=None):
         if gauges is not None and fp.list_snapshots(seg):
             import incident_wave
 
+            # the run report of the run's end (a segment killed outright has none of its own)
             incident_wave.write_gauge_record(seg, gauges,
-                                             os.path.join(target, incident_wave.GAUGE_RECORD))
+                                             os.path.join(target, incident_wave.GAUGE_RECORD),
+                                             run=fp.read_run(segments(out)[-1]))
     # whole or not at all: a sweep stopped while archiving leaves the old copy
     shutil.rmtree(folder, ignore_errors=True)
     os.replace(tmp, folder)

@@ -60,6 +60,7 @@ def read_probes(path, whole=True):
     joined runs have different probe columns."""
     if os.path.isdir(path):
         path = os.path.join(path, "probes.csv")
+    name = os.path.basename(path)  # an earlier run's file of the same name is joined
     probes = _read_probe_file(path)
     if not whole:
         return probes
@@ -74,9 +75,14 @@ def read_probes(path, whole=True):
             print(f"warning: {folder} was resumed from a run that is not here; its probes "
                   f"start at t = {t_resume:g} s", file=sys.stderr)
             return probes
-        before = _read_probe_file(os.path.join(previous, "probes.csv"))
+        earlier_file = os.path.join(previous, name)
+        if not os.path.isfile(earlier_file):
+            print(f"warning: {folder} was resumed from {previous}, which has no {name}; the "
+                  f"record starts at t = {t_resume:g} s", file=sys.stderr)
+            return probes
+        before = _read_probe_file(earlier_file)
         if list(before) != list(probes):
-            raise PostError(f"{folder} was resumed from {previous}, whose probes.csv has other "
+            raise PostError(f"{folder} was resumed from {previous}, whose {name} has other "
                             f"columns ({', '.join(before)} against {', '.join(probes)})")
         keep = before["t"] < t_resume - 1e-9 * max(1.0, abs(t_resume))
         probes = {name: np.concatenate([before[name][keep], probes[name]]) for name in probes}
@@ -131,11 +137,31 @@ def read_run(path):
             raise PostError(f"{path} is not valid JSON: {e}") from e
 
 
-def list_snapshots(outdir):
+def list_snapshots(outdir, whole=False):
     """Snapshots of a run as a list of (time, absolute path of the .h5 file), sorted by time.
 
     Read from particles.xmf when present (it lists only complete snapshots); otherwise from the
-    snap_*.h5 files and their 'time' attributes."""
+    snap_*.h5 files and their 'time' attributes. With whole=True a resumed run's list starts
+    with the snapshots of the runs it continues, each up to the time the next one resumed from
+    (found as read_probes finds them), so an interrupted and continued run lists as one."""
+    snaps = _own_snapshots(outdir)
+    if not whole:
+        return snaps
+    folder, seen = os.path.abspath(outdir), set()
+    while True:
+        seen.add(os.path.realpath(folder))
+        earlier = _resumed_from(folder)
+        if earlier is None:
+            return snaps
+        previous, t_resume = earlier
+        if previous is None or os.path.realpath(previous) in seen:
+            return snaps
+        cut = t_resume - 1e-9 * max(1.0, abs(t_resume))
+        snaps = [tp for tp in _own_snapshots(previous) if tp[0] < cut] + snaps
+        folder = previous
+
+
+def _own_snapshots(outdir):
     xmf = os.path.join(outdir, XDMF_NAME)
     snaps = {}
     if os.path.isfile(xmf):

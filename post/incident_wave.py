@@ -106,16 +106,17 @@ def goda_suzuki(b1, b2, k, spacing):
     return (b2 - b1 * np.exp(-1j * k * spacing)) / s, (b1 * np.exp(1j * k * spacing) - b2) / s
 
 
-def elevation_series(outdir, xs, t0, t1):
+def elevation_series(outdir, xs, t0, t1, whole=True, run=None):
     """(times, elevations (n, len(xs))) from every snapshot with t0 <= t <= t1: the free-surface
-    elevation above the still level at each x."""
-    run = fp.read_run(outdir)
+    elevation above the still level at each x. whole: also the snapshots of the runs a resumed
+    run continues (floesph_post.list_snapshots)."""
+    run = fp.read_run(outdir) if run is None else run
     wave = fa.wave_of(run)
     still = float(wave.get("still_level", wave["depth"]))
     h = float(run["smoothing_length"])
     dx = fa.case_float(run, "case.dx")
     times, rows = [], []
-    for t, path in fp.list_snapshots(outdir):
+    for t, path in fp.list_snapshots(outdir, whole=whole):
         if t < t0 - 1e-9 or t > t1 + 1e-9:
             continue
         pos, vol = read_fluid(path)
@@ -129,11 +130,13 @@ def elevation_series(outdir, xs, t0, t1):
 GAUGE_RECORD = "snapshot_gauges.csv"
 
 
-def write_gauge_record(outdir, xs, target):
+def write_gauge_record(outdir, xs, target, run=None):
     """The free-surface elevation at each x in `xs` at every snapshot of `outdir`, as
     elevation_series finds it, into the CSV `target` (columns t, eta@X...): what separate()
     reads of a run whose snapshots are not kept (the Fig. 20 sweep's archive)."""
-    times, eta = elevation_series(outdir, xs, -math.inf, math.inf)
+    # this run's own snapshots: the record of a run it continues is kept beside that run's,
+    # and read_gauge_record joins them as read_probes joins probes
+    times, eta = elevation_series(outdir, xs, -math.inf, math.inf, whole=False, run=run)
     with open(target, "w", encoding="utf-8") as f:
         f.write(",".join(["t"] + [f"eta@{x:.9g}" for x in xs]) + "\n")
         for t, row in zip(times, eta):
@@ -146,7 +149,7 @@ def read_gauge_record(outdir, xs):
     path = os.path.join(outdir, GAUGE_RECORD)
     if not os.path.isfile(path):
         return None
-    record = fp.read_probes(path, whole=False)
+    record = fp.read_probes(path)
     columns = {round(float(n[4:]), 9): n for n in record if n.startswith("eta@")}
     names = [columns.get(round(x, 9)) for x in xs]
     if None in names:
@@ -166,7 +169,7 @@ def separate(outdir, x1, x2, periods=5, t_end=None, window=None):
     if not (0.05 < D / lam < 0.45):
         raise fa.PostError(f"gauge spacing {D:.4g} m is {D / lam:.3g} wavelengths: use "
                            f"0.05 to 0.45 (lambda = {lam:.4g} m)")
-    snaps = fp.list_snapshots(outdir)
+    snaps = fp.list_snapshots(outdir, whole=True)
     record = None if snaps else read_gauge_record(outdir, (x1, x2))
     if not snaps and record is None:
         raise fa.PostError(f"no snapshots in {outdir} (nor a {GAUGE_RECORD} at x = {x1:g} "

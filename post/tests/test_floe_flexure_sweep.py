@@ -9,6 +9,7 @@ import unittest.mock
 import numpy as np
 
 import floe_flexure_sweep as sweep
+import floesph_post as fp
 from tests import synthetic as syn
 from tests.test_floe_scripts import quiet
 
@@ -295,6 +296,39 @@ class Reading(unittest.TestCase):
             self.assertEqual(text.count("is a run of another case"), 1, text)
             with open(os.path.join(kept, "case.ini")) as f:
                 self.assertIn("E = 500e6", f.read())
+
+    def test_a_segment_killed_outright_is_archived_without_a_run_report(self):
+        # The session's cut kills a run with no run.json; the segment resumed from it names it.
+        with tempfile.TemporaryDirectory() as folder:
+            wave = syn.wave_report(period=0.8, height=0.02)
+            names = ["surge", "heave", "pitch", "flexure_mid", "tension_left", "tension_right",
+                     "eta_a", "eta_b"]
+            first, archive = os.path.join(folder, "first"), os.path.join(folder, "archive")
+            out = os.path.join(first, "L0.5_H0.02", "out")
+            for seg, t, status in ((out, np.arange(0, 4.0, 0.005), "interrupted"),
+                                   (out + "_2", np.arange(4.0, 8.0, 0.005), "completed")):
+                syn.write_run(seg, {}, wave, status=status)
+                syn.write_probes(seg, {"t": t, **{n: 1e-3 * (i + 1) * np.cos(wave["omega"] * t)
+                                                  for i, n in enumerate(names)}})
+            os.remove(os.path.join(out, "run.json"))
+            with open(os.path.join(out + "_2", "run.json")) as f:
+                report = json.load(f)
+            report["resumed_from"] = {"snapshot": os.path.join(out, "snap_000040.h5"),
+                                      "time": 4.0}
+            with open(os.path.join(out + "_2", "run.json"), "w") as f:
+                json.dump(report, f)
+            args = ["--base", BASE, "--lengths", "0.5", "--heights", "0.02", "--incident",
+                    "stokes", "--archive", archive]
+            with unittest.mock.patch.object(sweep, "theory_per_amplitude", return_value=0.05):
+                rc, text = quiet(sweep.main, [first, "--analyse-only", *args])
+            self.assertEqual(rc, 0, text)
+            kept = os.path.join(archive, "L0.5_H0.02")
+            self.assertEqual(sorted(os.listdir(os.path.join(kept, "out"))), ["probes.csv"])
+            self.assertEqual(sorted(os.listdir(os.path.join(kept, "out_2"))),
+                             ["probes.csv", "run.json"])
+            joined = fp.read_probes(os.path.join(kept, "out_2"))
+            self.assertAlmostEqual(float(joined["t"][0]), 0.0)
+            self.assertEqual(len(joined["t"]), 1600)
 
     def test_an_archive_that_is_a_file_is_refused(self):
         with tempfile.TemporaryDirectory() as folder:

@@ -9,6 +9,7 @@ import unittest
 import h5py
 import numpy as np
 
+import floesph_post as fp
 import incident_wave
 from tests import synthetic as syn
 from tests.test_floe_scripts import quiet
@@ -132,6 +133,58 @@ class Separation(unittest.TestCase):
             # other gauges than those recorded: refused, naming the record
             with self.assertRaisesRegex(Exception, "snapshot_gauges.csv at x = 0.5"):
                 incident_wave.separate(kept, 0.5, x2, periods=4)
+
+    def test_a_run_continued_from_a_snapshot_is_read_as_one(self):
+        # The run killed outright at 2.6 s (no run.json) and continued from its snapshot at
+        # 2.5 s into out_2: the separation over the last 4 periods (0.8 s each, from 0.8 s)
+        # needs both folders' snapshots, live and from their gauge records alike.
+        import glob
+        import json
+        import shutil
+
+        with tempfile.TemporaryDirectory() as root:
+            whole = os.path.join(root, "whole")
+            os.makedirs(whole)
+            wave = self.make_run(whole, 0.006, 0.0033, 0.7)
+            x2 = 0.6 + 0.25 * wave["wavelength"]
+            first, second = os.path.join(root, "out"), os.path.join(root, "out_2")
+            os.makedirs(first)
+            os.makedirs(second)
+            for path in sorted(glob.glob(os.path.join(whole, "snap_*.h5"))):
+                i = int(os.path.basename(path)[5:11])
+                if i <= 52:  # to 2.6 s in the first folder, from 2.5 s in the second
+                    shutil.copyfile(path, os.path.join(first, os.path.basename(path)))
+                if i >= 50:
+                    shutil.copyfile(path, os.path.join(second, os.path.basename(path)))
+            with open(os.path.join(whole, "run.json")) as f:
+                run = json.load(f)
+            run["resumed_from"] = {"snapshot": os.path.join(first, "snap_000050.h5"),
+                                   "time": 2.5, "step": 50}
+            with open(os.path.join(second, "run.json"), "w") as f:
+                json.dump(run, f)
+            for folder in (first, second):  # read_probes finds a run folder by its probes
+                syn.write_probes(folder, {"t": np.array([0.0]), "x": np.array([0.0])})
+            a = incident_wave.separate(whole, 0.6, x2, periods=4)["rows"][0]
+            b = incident_wave.separate(second, 0.6, x2, periods=4)["rows"][0]
+            self.assertEqual((a["t0"], a["t1"]), (b["t0"], b["t1"]))
+            self.assertAlmostEqual(a["incident"], b["incident"], delta=1e-12)
+            self.assertEqual(len(fp.list_snapshots(second, whole=True)), 81)
+            self.assertEqual(len(fp.list_snapshots(second)), 31)
+            # the same from gauge records beside each folder's copy, as the sweep's archive
+            kept = os.path.join(root, "kept")
+            for folder in (first, second):
+                target = os.path.join(kept, os.path.basename(folder))
+                os.makedirs(target)
+                shutil.copyfile(os.path.join(folder, "probes.csv"),
+                                os.path.join(target, "probes.csv"))
+                incident_wave.write_gauge_record(folder, (0.6, x2),
+                                                 os.path.join(target, incident_wave.GAUGE_RECORD),
+                                                 run=run)
+            shutil.copyfile(os.path.join(second, "run.json"),
+                            os.path.join(kept, "out_2", "run.json"))
+            c = incident_wave.separate(os.path.join(kept, "out_2"), 0.6, x2, periods=4)["rows"][0]
+            self.assertEqual((a["t0"], a["t1"]), (c["t0"], c["t1"]))
+            self.assertAlmostEqual(a["incident"], c["incident"], delta=1e-12)
 
     def test_spacing_near_half_a_wavelength_is_refused(self):
         with tempfile.TemporaryDirectory() as folder:
