@@ -180,7 +180,8 @@ const std::vector<KeySpec>& caseSchema() {
          "coupled mode, with coupling.interface_stiffness: true hands the springs' impulse on "
          "each solid particle back to the water around it at the end of each step (in the "
          "kernel shares the springs were weighted by), so the interface stays momentum-exact "
-         "per step; false (default): the springs act on the solid only"},
+         "per step (measured good at coupling.interface_stiffness = 15; docs/PERFORMANCE.md); "
+         "false (default): the springs act on the solid only"},
         {"coupling.two_sided_dummies", false,
          "coupled mode: true gives each ice dummy a front and a back pressure, each from the "
          "fluid on its own side, so fluid on one face of a solid thinner than the fluid kernel's "

@@ -216,6 +216,10 @@ void Simulation::buildCoupling(const CaseConfig& c, FluidSetup& fluid, SolidSetu
     interfaceStiffness_ = c.real("coupling.interface_stiffness", interfaceStiffness_, 0.0, 100.0,
                                  "a factor in [0, 100] (0: off; 20 recommended)");
     springReaction_ = c.boolean("coupling.spring_reaction", springReaction_);
+    if (springReaction_ && !(interfaceStiffness_ > 0.0))
+        c.fail("coupling.spring_reaction",
+               "true needs the interface springs it hands back to the water: set "
+               "coupling.interface_stiffness > 0 (15 measured good with the reaction)");
     // The interface's mass per unit area, for the added-mass limit: a plate's density times
     // its thickness (its shorter side); the lightest plate sets it.
     massPerArea_ = 0.0;

@@ -441,6 +441,11 @@ TEST(CoupledCli, AddedMassNumberIsReportedWarnedAboutAndLimited) {
                            " --no-progress --no-plots --coupling.spring_reaction=maybe");
     EXPECT_EQ(bad.code, 2) << bad.output;
     EXPECT_NE(bad.output.find("coupling.spring_reaction"), std::string::npos) << bad.output;
+    const Result alone = run("run " + writeCase(tmp.path() / "cr", tinyGate(rr)).string() +
+                             " --no-progress --no-plots --coupling.spring_reaction=true");
+    EXPECT_EQ(alone.code, 2) << alone.output;
+    EXPECT_NE(alone.output.find("coupling.interface_stiffness > 0"), std::string::npos)
+        << alone.output;
     // fluid.cfl = 0.8: 0.66, beyond what whole runs verified with the springs.
     fs::create_directories(tmp.path() / "ce");
     const Result re =
