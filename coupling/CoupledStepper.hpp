@@ -108,8 +108,8 @@ class CoupledStepper {
     /// ρ_f/τ² ≈ ρ_f c_f²/h_f², the water's stiffness per area over h_f), w_i = Σ_f V_f W_if the
     /// share of particle i's kernel in water (0 on dry and clamped particles). Not momentum-
     /// exact unless setSpringReaction: the springs' force is reported
-    /// (CoupledStepReport::springOnSolid) and counted in the momentum imbalance. The sub-steps are raised if needed so that √(k_i/m_i) Δt_s ≤ 0.5.
-    /// 0 (default): off, bit for bit as without.
+    /// (CoupledStepReport::springOnSolid) and counted in the momentum imbalance. The sub-steps are
+    /// raised if needed so that √(k_i/m_i) Δt_s ≤ 0.5. 0 (default): off, bit for bit as without.
     void setInterfaceStiffness(Real beta) { stiffness_ = beta; }
     /// With `on`, the springs' impulse on each solid particle over a fluid step is handed back
     /// to the water around it at the step's end, −J_i V_f W_if / w_i to each fluid particle f
