@@ -64,28 +64,45 @@ def read_probes(path, whole=True):
     probes = _read_probe_file(path)
     if not whole:
         return probes
-    folder, seen = os.path.dirname(os.path.abspath(path)), set()
-    while True:
-        seen.add(os.path.realpath(folder))
-        earlier = _resumed_from(folder)
-        if earlier is None:
-            return probes
-        previous, t_resume = earlier
-        if previous is None or os.path.realpath(previous) in seen:
+    for folder, previous, t_resume in _earlier_runs(os.path.dirname(path)):
+        if previous is None:
             print(f"warning: {folder} was resumed from a run that is not here; its probes "
                   f"start at t = {t_resume:g} s", file=sys.stderr)
-            return probes
+            break
         earlier_file = os.path.join(previous, name)
         if not os.path.isfile(earlier_file):
             print(f"warning: {folder} was resumed from {previous}, which has no {name}; the "
                   f"record starts at t = {t_resume:g} s", file=sys.stderr)
-            return probes
+            break
         before = _read_probe_file(earlier_file)
         if list(before) != list(probes):
             raise PostError(f"{folder} was resumed from {previous}, whose {name} has other "
                             f"columns ({', '.join(before)} against {', '.join(probes)})")
-        keep = before["t"] < t_resume - 1e-9 * max(1.0, abs(t_resume))
-        probes = {name: np.concatenate([before[name][keep], probes[name]]) for name in probes}
+        keep = before["t"] < _before(t_resume)
+        probes = {col: np.concatenate([before[col][keep], probes[col]]) for col in probes}
+    return probes
+
+
+def _before(t_resume):
+    """The times an earlier run keeps: those before the resume time (round-off aside)."""
+    return t_resume - 1e-9 * max(1.0, abs(t_resume))
+
+
+def _earlier_runs(folder):
+    """(run folder, the run it continues, resume time) for each run a resumed run continues,
+    the latest first; the run continued is None (and the walk ends) when it is not found."""
+    folder, seen = os.path.abspath(folder), set()
+    while True:
+        seen.add(os.path.realpath(folder))
+        earlier = _resumed_from(folder)
+        if earlier is None:
+            return
+        previous, t_resume = earlier
+        if previous is not None and os.path.realpath(previous) in seen:
+            previous = None
+        yield folder, previous, t_resume
+        if previous is None:
+            return
         folder = previous
 
 
@@ -147,18 +164,11 @@ def list_snapshots(outdir, whole=False):
     snaps = _own_snapshots(outdir)
     if not whole:
         return snaps
-    folder, seen = os.path.abspath(outdir), set()
-    while True:
-        seen.add(os.path.realpath(folder))
-        earlier = _resumed_from(folder)
-        if earlier is None:
-            return snaps
-        previous, t_resume = earlier
-        if previous is None or os.path.realpath(previous) in seen:
-            return snaps
-        cut = t_resume - 1e-9 * max(1.0, abs(t_resume))
-        snaps = [tp for tp in _own_snapshots(previous) if tp[0] < cut] + snaps
-        folder = previous
+    for _, previous, t_resume in _earlier_runs(outdir):
+        if previous is None:
+            break
+        snaps = [tp for tp in _own_snapshots(previous) if tp[0] < _before(t_resume)] + snaps
+    return snaps
 
 
 def _own_snapshots(outdir):
