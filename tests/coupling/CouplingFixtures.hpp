@@ -85,10 +85,25 @@ struct BlobAgainstBlock {
     TaitEos eos{1000.0, 20.0};
     FluidSolver fluid;
     SolidSolver solid;
-    BlobAgainstBlock()
-        : fluid(fluidParams(0.01, 0.0), fluidBlock(0.0, 0.1, 0.0, 0.1, 0.01, eos, 0.0, 1.01)),
+    /// `reorder`: the fluid's re-sort interval (0: only at the start); `spin`: the water turning
+    /// at that rate [rad/s] about the blob's centre (so that its particles change cells).
+    explicit BlobAgainstBlock(int reorder = 0, Real spin = 0.0)
+        : fluid(withReorder(reorder),
+                spinning(fluidBlock(0.0, 0.1, 0.0, 0.1, 0.01, eos, 0.0, 1.01), spin)),
           solid(PlateBuilder::rectangle(vec2(0.1, 0.02), vec2(0.14, 0.08), 0.005, 1000.0),
                 ElasticMaterial(1e6, 0.3, 1000.0), 0.005, solidParams(0.0)) {}
+    static FluidParameters withReorder(int reorder) {
+        FluidParameters p = fluidParams(0.01, 0.0);
+        p.reorderInterval = reorder;
+        return p;
+    }
+    static FluidParticles spinning(FluidParticles f, Real spin) {
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            const Vec r = f.position[i] - vec2(0.05, 0.05);
+            f.velocity[i] = spin * vec2(-r.y(), r.x());
+        }
+        return f;
+    }
 };
 
 } // namespace floe::test

@@ -130,35 +130,15 @@ Vec solidMomentum(const SolidParticles& s) {
     return p;
 }
 
-/// The blob against the block, with the fluid's store re-sorted every `reorder` steps (0: never
-/// after the first) and the water turning at `spin` rad/s about the blob's centre, so that its
-/// particles change cells and a re-sort changes their order.
-struct SprungBlob {
-    TaitEos eos{1000.0, 20.0};
-    FluidSolver fluid;
-    SolidSolver solid;
+/// The blob against the block (BlobAgainstBlock's re-sort interval and spin) with springs.
+struct SprungBlob : BlobAgainstBlock {
     CoupledStepper stepper;
     SprungBlob(bool reaction, int reorder, Real spin = 0.0)
-        : fluid(withReorder(reorder),
-                spinning(fluidBlock(0.0, 0.1, 0.0, 0.1, 0.01, eos, 0.0, 1.01), spin)),
-          solid(PlateBuilder::rectangle(vec2(0.1, 0.02), vec2(0.14, 0.08), 0.005, 1000.0),
-                ElasticMaterial(1e6, 0.3, 1000.0), 0.005, solidParams(0.0)),
+        : BlobAgainstBlock(reorder, spin),
           stepper(fluid, solid, makeScheme("zhang2019"), 1.0, false) {
         stepper.setInterfaceStiffness(20.0);
         stepper.setSpringReaction(reaction);
         stepper.initialise();
-    }
-    static FluidParameters withReorder(int reorder) {
-        FluidParameters p = fluidParams(0.01, 0.0);
-        p.reorderInterval = reorder;
-        return p;
-    }
-    static FluidParticles spinning(FluidParticles f, Real spin) {
-        for (std::size_t i = 0; i < f.size(); ++i) {
-            const Vec r = f.position[i] - vec2(0.05, 0.05);
-            f.velocity[i] = spin * vec2(-r.y(), r.x());
-        }
-        return f;
     }
 };
 
