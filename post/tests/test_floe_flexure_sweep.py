@@ -31,6 +31,25 @@ def fake_floesph(folder, logged, tail=""):
     return log, fake
 
 
+def resumed_sweep_run(root, wave, names):
+    """The sweep run L0.5_H0.02 under `root`, interrupted at t = 4 s and continued from its
+    snapshot into out_2 (to 8 s); probes `names` and a diagnostic column. Returns its out."""
+    out = os.path.join(root, "L0.5_H0.02", "out")
+    for seg, t, status in ((out, np.arange(0, 4.0, 0.005), "interrupted"),
+                           (out + "_2", np.arange(4.0, 8.0, 0.005), "completed")):
+        syn.write_run(seg, {}, wave, status=status)
+        probes = {"t": t, "E_fluid_kin": np.ones_like(t)}
+        probes.update({n: 1e-3 * (i + 1) * np.cos(wave["omega"] * t + 0.1)
+                       for i, n in enumerate(names)})
+        syn.write_probes(seg, probes)
+    with open(os.path.join(out + "_2", "run.json")) as f:
+        report = json.load(f)
+    report["resumed_from"] = {"snapshot": os.path.join(out, "snap_000040.h5"), "time": 4.0}
+    with open(os.path.join(out + "_2", "run.json"), "w") as f:
+        json.dump(report, f)
+    return out
+
+
 class Variant(unittest.TestCase):
     def test_plate_moorings_and_probe_follow_the_length(self):
         with open(BASE) as f:
@@ -231,21 +250,7 @@ class Reading(unittest.TestCase):
             names = ["surge", "heave", "pitch", "flexure_mid", "tension_left", "tension_right",
                      "eta_a", "eta_b"]
             first, archive = os.path.join(folder, "first"), os.path.join(folder, "archive")
-            out = os.path.join(first, "L0.5_H0.02", "out")
-            # a run interrupted at t = 4 s and continued from its snapshot into out_2
-            for seg, t, status in ((out, np.arange(0, 4.0, 0.005), "interrupted"),
-                                   (out + "_2", np.arange(4.0, 8.0, 0.005), "completed")):
-                syn.write_run(seg, {}, wave, status=status)
-                probes = {"t": t, "E_fluid_kin": np.ones_like(t)}
-                probes.update({n: 1e-3 * (i + 1) * np.cos(wave["omega"] * t + 0.1)
-                               for i, n in enumerate(names)})
-                syn.write_probes(seg, probes)
-            with open(os.path.join(out + "_2", "run.json")) as f:
-                report = json.load(f)
-            report["resumed_from"] = {"snapshot": os.path.join(out, "snap_000040.h5"),
-                                      "time": 4.0}
-            with open(os.path.join(out + "_2", "run.json"), "w") as f:
-                json.dump(report, f)
+            out = resumed_sweep_run(first, wave, names)
             args = ["--base", BASE, "--lengths", "0.5", "--heights", "0.02", "--incident",
                     "stokes", "--archive", archive]
             with unittest.mock.patch.object(sweep, "theory_per_amplitude", return_value=0.05):
@@ -304,19 +309,8 @@ class Reading(unittest.TestCase):
             names = ["surge", "heave", "pitch", "flexure_mid", "tension_left", "tension_right",
                      "eta_a", "eta_b"]
             first, archive = os.path.join(folder, "first"), os.path.join(folder, "archive")
-            out = os.path.join(first, "L0.5_H0.02", "out")
-            for seg, t, status in ((out, np.arange(0, 4.0, 0.005), "interrupted"),
-                                   (out + "_2", np.arange(4.0, 8.0, 0.005), "completed")):
-                syn.write_run(seg, {}, wave, status=status)
-                syn.write_probes(seg, {"t": t, **{n: 1e-3 * (i + 1) * np.cos(wave["omega"] * t)
-                                                  for i, n in enumerate(names)}})
+            out = resumed_sweep_run(first, wave, names)
             os.remove(os.path.join(out, "run.json"))
-            with open(os.path.join(out + "_2", "run.json")) as f:
-                report = json.load(f)
-            report["resumed_from"] = {"snapshot": os.path.join(out, "snap_000040.h5"),
-                                      "time": 4.0}
-            with open(os.path.join(out + "_2", "run.json"), "w") as f:
-                json.dump(report, f)
             args = ["--base", BASE, "--lengths", "0.5", "--heights", "0.02", "--incident",
                     "stokes", "--archive", archive]
             with unittest.mock.patch.object(sweep, "theory_per_amplitude", return_value=0.05):
