@@ -102,6 +102,24 @@ SolidSolver::SolidSolver(SolidParticles particles, const ElasticMaterial& materi
         }
         stressPK1_.assign(n, Mat::Zero());
         deformation_.assign(n, Mat::Identity());
+        if (viscousByPairs()) {
+            // The list holds both (i, j) and (j, i): the distance test is symmetric.
+            refMirror_.resize(pairs);
+            viscousTerm_.assign(pairs, Vec::Zero());
+            for (std::size_t i = 0; i < n; ++i) {
+                const auto ref = refList_.of(i);
+                const std::size_t k0 = refList_.offsets()[i];
+                for (std::size_t k = 0; k < ref.size(); ++k) {
+                    const std::size_t js = static_cast<std::size_t>(ref[k]);
+                    const auto back = refList_.of(js);
+                    const auto at = std::find(back.begin(), back.end(), static_cast<Index>(i));
+                    if (at == back.end())
+                        throw std::logic_error("SolidSolver: the reference list is not symmetric");
+                    refMirror_[k0 + k] = static_cast<Index>(
+                        refList_.offsets()[js] + static_cast<std::size_t>(at - back.begin()));
+                }
+            }
+        }
     }
 }
 
@@ -230,7 +248,18 @@ Vec SolidSolver::internalAcceleration(std::size_t i) const {
     const Vec vi = laggedVelocity_[i];
     const Real rhoi = p_.density[i];
     Vec a = Vec::Zero();
-    for (Index j : pairsOf(i)) {
+    if constexpr (skipSeparating) {
+        if (viscousByPairs()) {
+            // The viscous terms of viscousPairPass(), in the list's order; a pair that does not
+            // approach holds ±0, which leaves a (never −0: it starts at +0) unchanged, as the
+            // skipped pair did.
+            const auto ref = refList_.of(i);
+            const std::size_t k0 = refList_.offsets()[i];
+            for (std::size_t k = 0; k < ref.size(); ++k)
+                a.noalias() += p_.mass[ref[k]] * viscousTerm_[k0 + k];
+        }
+    }
+    for (Index j : (skipSeparating && viscousByPairs()) ? std::span<const Index>() : pairsOf(i)) {
         const Vec rij = xi - p_.position[j];
         // Monaghan (1992) viscosity on approaching pairs only (NUMERICS §2).
         const Real vr = (vi - laggedVelocity_[j]).dot(rij);
@@ -347,6 +376,7 @@ void SolidSolver::computeAcceleration(bool rebuild) {
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
         prepareParticle(i);
+    if (viscousByPairs()) viscousPairPass();
     const bool art = params_.artificialStressEpsilon > 0.0;
     switch (params_.momentumForm) {
     case MomentumForm::Z19:
@@ -361,6 +391,47 @@ void SolidSolver::computeAcceleration(bool rebuild) {
         art ? accelerationPass<MomentumForm::TotalLagrangian, true>()
             : accelerationPass<MomentumForm::TotalLagrangian, false>();
         break;
+    }
+}
+
+void SolidSolver::viscousPairPass() {
+    // Each pair once, from its lower index: Π_ij = Π_ji and ∇_j W_ji = −∇_i W_ij to the bit
+    // (the same operands, negated), so the entry (j, i) gets the negated term, and the momentum
+    // sum adds m_j × term in the list's order. That saves half of the pairs' two divisions and
+    // square root (the solid step 6–10 % faster, docs/PERFORMANCE.md). It is not bit for bit
+    // the per-side sum, which Eigen evaluated as (m_j T) ∇W: the last bits differ.
+    const std::size_t n = p_.size();
+    const Real h = kernel_.h();
+    const Real eta2 = 0.01 * h * h;
+    const Real alpha = params_.alpha, beta = params_.beta;
+    const Mat identity = Mat::Identity();
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto ref = refList_.of(i);
+        const std::size_t k0 = refList_.offsets()[i];
+        const Vec xi = p_.position[i];
+        const Vec vi = laggedVelocity_[i];
+        const Real rhoi = p_.density[i];
+        for (std::size_t k = 0; k < ref.size(); ++k) {
+            const Index j = ref[k];
+            if (static_cast<std::size_t>(j) < i) continue;
+            const Vec rij = xi - p_.position[j];
+            const Real vr = (vi - laggedVelocity_[j]).dot(rij);
+            Vec term = Vec::Zero();
+            if (vr < 0.0) { // Monaghan (1992) viscosity on approaching pairs only (NUMERICS §2)
+                const Real r2 = rij.squaredNorm();
+                const Real r = std::sqrt(r2);
+                const Vec gradW = kernel_.gradW(rij, r);
+                const Real mu = h * vr / (r2 + eta2);
+                const Real rhoBar = 0.5 * (rhoi + p_.density[j]);
+                const Real Pi = (-alpha * c_ * mu + beta * mu * mu) / rhoBar;
+                Mat T = Mat::Zero();
+                T.noalias() -= Pi * identity; // as internalAcceleration forms it
+                term = T * gradW;
+            }
+            viscousTerm_[k0 + k] = term;
+            viscousTerm_[static_cast<std::size_t>(refMirror_[k0 + k])] = -term;
+        }
     }
 }
 

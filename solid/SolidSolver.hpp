@@ -162,6 +162,15 @@ class SolidSolver {
     void prepareParticle(std::size_t i);
     /// accInternal_ for every particle (work-shared), one instantiation per option.
     template <MomentumForm Form, bool Artificial> void accelerationPass();
+    /// SolidPairs::Reference with the TL form and no artificial stress: the viscous term of
+    /// every reference pair, evaluated once per pair into viscousTerm_ (for both of its
+    /// entries). Work-shared; ends with a barrier.
+    void viscousPairPass();
+    /// Whether the momentum sum reads its viscous terms from viscousPairPass().
+    bool viscousByPairs() const {
+        return referencePairs() && params_.momentumForm == MomentumForm::TotalLagrangian &&
+               !(params_.artificialStressEpsilon > 0.0);
+    }
     /// The momentum-equation acceleration of particle i without gravity and F/m.
     template <MomentumForm Form, bool Artificial> Vec internalAcceleration(std::size_t i) const;
     void kickParticle(std::size_t i, Real halfDt, std::span<const Vec> externalForce);
@@ -237,6 +246,10 @@ class SolidSolver {
     Field<Real> hourglassWeight_; ///< V⁰_i V⁰_j W(|X_ij|) E/|X_ij|² (hourglass control only)
     Field<Mat> stressPK1_;        ///< P_i = J_i σ_i F_i⁻ᵀ at the current positions
     Field<Mat> deformation_;      ///< F_i at the current positions (TotalLagrangian)
+    /// viscousByPairs(): for the k-th entry (i, j) of refList_, the entry of (j, i), and the
+    /// viscous term −Π_ij ∇_i W_ij of the pair (zero when it does not approach).
+    Field<Index> refMirror_;
+    Field<Vec> viscousTerm_;
     /// F_i at positions x from the reference weights.
     Mat deformationGradient(std::size_t i, std::span<const Vec> x) const;
     Vec referenceWeightVector(std::size_t i, Index j) const; ///< g⁰_ij

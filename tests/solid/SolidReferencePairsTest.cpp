@@ -25,7 +25,7 @@ namespace {
 // team), clamped at the top, swaying at up to `sway` m/s at the bottom, its halves below and
 // above y = 40 mm squeezed together at `squeeze` m/s each, with gravity and a force on every
 // particle. On the lattice: the reference configuration is the initial one either way.
-SolidSolver gatePlate(SolidPairs pairs, Real sway, Real squeeze) {
+SolidSolver gatePlate(SolidPairs pairs, Real sway, Real squeeze, Real alpha = 0.1) {
     using floe::test::GatePlate;
     const Real height = GatePlate::height, dx = GatePlate::dx;
     const ElasticMaterial material = GatePlate::material();
@@ -36,7 +36,7 @@ SolidSolver gatePlate(SolidPairs pairs, Real sway, Real squeeze) {
         particles.velocity[i][kUp] = particles.position[i][kUp] < 0.04 ? squeeze : -squeeze;
     }
     SolidParameters p;
-    p.alpha = 0.1;
+    p.alpha = alpha;
     p.gravity[kUp] = -9.81;
     p.pairs = pairs;
     return SolidSolver(std::move(particles), material, dx, p);
@@ -48,10 +48,10 @@ struct PlateRun {
 };
 
 PlateRun run(SolidPairs pairs, int steps, int threads = 1, Real sway = 0.5, Real squeeze = 0.5,
-             SolidSolver::ThreadPolicy policy = SolidSolver::ThreadPolicy::Team) {
+             SolidSolver::ThreadPolicy policy = SolidSolver::ThreadPolicy::Team, Real alpha = 0.1) {
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
-    SolidSolver solver = gatePlate(pairs, sway, squeeze);
+    SolidSolver solver = gatePlate(pairs, sway, squeeze, alpha);
     solver.setThreadPolicy(policy);
     PlateRun r{solver.particles(), {}, 0};
     Field<Vec> force(solver.particles().size(), Vec::Zero());
@@ -170,4 +170,32 @@ TEST(SolidReferencePairs, NeedsTheTotalLagrangianForm) {
     EXPECT_THROW(p.validate(), InputError);
     p.momentumForm = MomentumForm::SfdiAdjoint;
     EXPECT_THROW(p.validate(), InputError);
+}
+
+// The viscosity is evaluated once per reference pair and handed to both particles
+// (SolidSolver::viscousPairPass). Its share of the acceleration (α = 1 less α = 0) after one
+// step of 1e-12 s — so that the positions, and the density the two kinds of pairs compute
+// differently, are still those of the lattice, where the current pairs are the reference
+// pairs — must be the current pairs' share (which evaluate each pair from both sides) to
+// round-off. Seen failing with each pair's term given to the wrong entry, and with its sign
+// not flipped.
+TEST(SolidReferencePairs, ViscosityEvaluatedOncePerPairMatchesBothSidesEvaluatingIt) {
+    const auto acceleration = [](SolidPairs pairs, Real alpha) {
+        SolidSolver solver = gatePlate(pairs, 2.0, 2.0, alpha);
+        solver.setThreadPolicy(SolidSolver::ThreadPolicy::One);
+        solver.step(1e-12, Field<Vec>(solver.particles().size(), Vec::Zero()));
+        return solver.particles().acceleration;
+    };
+    const Field<Vec> refWith = acceleration(SolidPairs::Reference, 1.0);
+    const Field<Vec> refWithout = acceleration(SolidPairs::Reference, 0.0);
+    const Field<Vec> curWith = acceleration(SolidPairs::Current, 1.0);
+    const Field<Vec> curWithout = acceleration(SolidPairs::Current, 0.0);
+    Real largest = 0.0, gap = 0.0;
+    for (std::size_t i = 0; i < curWith.size(); ++i) {
+        const Vec cur = curWith[i] - curWithout[i], ref = refWith[i] - refWithout[i];
+        largest = std::max(largest, cur.norm());
+        gap = std::max(gap, (ref - cur).norm());
+    }
+    ASSERT_GT(largest, 1.0);
+    EXPECT_LT(gap, 1e-9 * largest) << "largest " << largest << " gap " << gap;
 }
