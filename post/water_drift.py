@@ -2,11 +2,11 @@
 """Lagrangian mean drift of the water in a wave-tank run, by depth below the still surface and by
 position along the tank, against the Stokes drift and the closed-tank drift.
 
-    /usr/bin/python3 post/water_drift.py OUTDIR [--periods 5] [--x0 0.5] [--x1 3.5] [--bin 0.5]
-        [--layers 0.01,0.03,0.05,0.09] [--out DIR]
+    /usr/bin/python3 post/water_drift.py OUTDIR [--periods 5] [--end T] [--x0 0.5] [--x1 3.5]
+        [--bin 0.5] [--layers 0.01,0.03,0.05,0.09] [--out DIR]
 
 Follows every fluid particle (by its `id`) through the snapshots of the last N whole wave
-periods of the run and fits x(t) = x0 + U t + A cos(omega t) + B sin(omega t) to each (omega
+periods of the run (or the N periods that end at --end T, to follow the drift in time) and fits x(t) = x0 + U t + A cos(omega t) + B sin(omega t) to each (omega
 from run.json's "wave"); U is that particle's drift. Particles are grouped by their initial
 depth below the initial free surface (the highest initial fluid particle: the free surface is a
 material surface, so the top row stays on top) and by their x at the window's start, and the
@@ -47,7 +47,8 @@ def positions_by_id(path, ids):
     return data["position"][order[at], 0]
 
 
-def analyse(outdir, periods=5, x0=0.5, x1=3.5, width=0.5, layers=(0.01, 0.03, 0.05, 0.09)):
+def analyse(outdir, periods=5, x0=0.5, x1=3.5, width=0.5, layers=(0.01, 0.03, 0.05, 0.09),
+            end=None):
     run = fp.read_run(outdir)
     run["_outdir"] = outdir
     wave = fa.wave_of(run)
@@ -57,8 +58,12 @@ def analyse(outdir, periods=5, x0=0.5, x1=3.5, width=0.5, layers=(0.01, 0.03, 0.
     if not snaps:
         raise fa.PostError(f"no snapshots in {outdir}")
     t_last = snaps[-1][0]
+    if end is not None:
+        if end > t_last + 1e-9:
+            raise fa.PostError(f"{outdir}: --end {end:g} s is after the last snapshot ({t_last:.4g} s)")
+        t_last = max(t for t, _ in snaps if t <= end + 1e-9)
     t_first = t_last - periods * T
-    window = [(t, p) for t, p in snaps if t >= t_first - 1e-9]
+    window = [(t, p) for t, p in snaps if t_first - 1e-9 <= t <= t_last + 1e-9]
     if len(window) < 6 or snaps[0][0] > t_first:
         raise fa.PostError(f"{outdir}: {len(window)} snapshots in the last {periods} periods "
                            f"(t = {t_first:.4g}-{t_last:.4g} s); the fit needs at least 6")
@@ -147,6 +152,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("outdir")
     ap.add_argument("--periods", type=int, default=5, help="whole periods at the end (default 5)")
+    ap.add_argument("--end", type=float, default=None,
+                    help="the window's end [s] (default: the last snapshot)")
     ap.add_argument("--x0", type=float, default=0.5, help="first x bin's start [m] (default 0.5)")
     ap.add_argument("--x1", type=float, default=3.5, help="last x bin's end [m] (default 3.5)")
     ap.add_argument("--bin", type=float, default=0.5, help="x bin width [m] (default 0.5)")
@@ -162,7 +169,7 @@ def main(argv=None):
             raise fa.PostError("--layers must be increasing depths > 0")
         if args.periods < 1 or args.bin <= 0 or args.x1 <= args.x0:
             raise fa.PostError("--periods >= 1, --bin > 0 and --x1 > --x0 are needed")
-        r = analyse(args.outdir, args.periods, args.x0, args.x1, args.bin, layers)
+        r = analyse(args.outdir, args.periods, args.x0, args.x1, args.bin, layers, args.end)
         png, table = write_outputs(r, args.out or args.outdir)
     except (fa.PostError, OSError, KeyError, ValueError) as e:
         fp.fail(str(e))

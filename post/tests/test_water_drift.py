@@ -36,7 +36,7 @@ class WaterDriftTest(unittest.TestCase):
     def tearDown(self):
         self._tmp.cleanup()
 
-    def make_tank(self, folder, snapshots_per_period=4, periods=8):
+    def make_tank(self, folder, snapshots_per_period=4, periods=8, faster_from=None):
         wave = syn.wave_report(period=1.0, height=0.04, depth=0.5)
         syn.write_run(folder, {"case.mode": "fluid"}, wave)
         xs = np.arange(0.02, 4.0, 0.04)
@@ -52,7 +52,9 @@ class WaterDriftTest(unittest.TestCase):
         n = snapshots_per_period * periods
         for s in range(n + 1):
             t = s * wave["period"] / snapshots_per_period
-            pos = np.column_stack([x0 + u * t + 0.03 * np.cos(om * t + x0), y0 + 0.01 * np.sin(om * t)])
+            # faster_from: every drift doubles from that time on
+            drifted = u * t if faster_from is None else u * (t + max(0.0, t - faster_from))
+            pos = np.column_stack([x0 + drifted + 0.03 * np.cos(om * t + x0), y0 + 0.01 * np.sin(om * t)])
             write_fluid_snapshot(folder, s, t, ids, pos)
         return wave
 
@@ -75,6 +77,24 @@ class WaterDriftTest(unittest.TestCase):
         self.assertEqual(rc, 0, text)
         for name in ("water_drift.png", "water_drift.md", "water_drift.csv"):
             self.assertTrue(os.path.isfile(os.path.join(folder, name)), name)
+
+    def test_a_window_that_ends_earlier_follows_the_drift_in_time(self):
+        folder = os.path.join(self.tmp, "faster")
+        os.makedirs(folder)
+        self.make_tank(folder, faster_from=4.0)
+        early = water_drift.analyse(folder, 3, 0.5, 1.5, 1.0, (0.01,), end=4.0)
+        late = water_drift.analyse(folder, 3, 0.5, 1.5, 1.0, (0.01,))
+        self.assertAlmostEqual(early["t_start"], 1.0)
+        self.assertAlmostEqual(early["t_end"], 4.0)
+        self.assertAlmostEqual(early["rows"][0]["drift"], 0.01, places=10)
+        self.assertAlmostEqual(late["t_end"], 8.0)
+        self.assertAlmostEqual(late["rows"][0]["drift"], 0.02, places=10)
+        rc, text = quiet(water_drift.main, [folder, "--end", "9"])
+        self.assertEqual(rc, 2)
+        self.assertIn("after the last snapshot", text)
+        rc, text = quiet(water_drift.main, [folder, "--end", "2", "--periods", "3"])
+        self.assertEqual(rc, 2)
+        self.assertIn("at least 6", text)
 
     def test_too_few_snapshots_and_bad_options(self):
         folder = os.path.join(self.tmp, "sparse")
