@@ -399,7 +399,8 @@ void SolidSolver::viscousPairPass() {
     // (the same operands, negated), so the entry (j, i) gets the negated term, and the momentum
     // sum adds m_j × term in the list's order. That saves half of the pairs' two divisions and
     // square root (the solid step 6–10 % faster, docs/PERFORMANCE.md). It is not bit for bit
-    // the per-side sum, which Eigen evaluated as (m_j T) ∇W: the last bits differ.
+    // the per-side sum: the compiled per-side loop rounded m_j (T ∇W) otherwise (neither
+    // m_j × term nor its FMA reproduces it), so the last bits differ.
     const std::size_t n = p_.size();
     const Real h = kernel_.h();
     const Real eta2 = 0.01 * h * h;
