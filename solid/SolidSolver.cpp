@@ -398,7 +398,7 @@ void SolidSolver::viscousPairPass() {
     // Each pair once, from its lower index: Π_ij = Π_ji and ∇_j W_ji = −∇_i W_ij to the bit
     // (the same operands, negated), so the entry (j, i) gets the negated term, and the momentum
     // sum adds m_j × term in the list's order. That saves half of the pairs' two divisions and
-    // square root (the solid step 6–10 % faster, docs/PERFORMANCE.md). It is not bit for bit
+    // square root (the solid step 9–14 % faster, docs/PERFORMANCE.md). It is not bit for bit
     // the per-side sum: the compiled per-side loop rounded m_j (T ∇W) otherwise (neither
     // m_j × term nor its FMA reproduces it), so the last bits differ.
     const std::size_t n = p_.size();
