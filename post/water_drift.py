@@ -6,8 +6,9 @@ position along the tank, against the Stokes drift and the closed-tank drift.
         [--bin 0.5] [--layers 0.01,0.03,0.05,0.09] [--out DIR]
 
 Follows every fluid particle (by its `id`) through the snapshots of the last N whole wave
-periods of the run (or the N periods that end at --end T, to follow the drift in time) and fits x(t) = x0 + U t + A cos(omega t) + B sin(omega t) to each (omega
-from run.json's "wave"); U is that particle's drift. Particles are grouped by their initial
+periods of the run (or the N periods that end at --end T, to follow the drift in time) and fits
+x(t) = x0 + U t + A cos(omega t) + B sin(omega t) to each (omega from run.json's "wave"); U is
+that particle's drift. Particles are grouped by their initial
 depth below the initial free surface (the highest initial fluid particle: the free surface is a
 material surface, so the top row stays on top) and by their x at the window's start, and the
 mean U of each group is reported. The references (post/theory/linear_floe.py) are the surface

@@ -237,9 +237,6 @@ Vec SolidSolver::internalAcceleration(std::size_t i) const {
     // adds zero to a when there is no artificial stress, and TL skips it: the sum is the same,
     // because an accumulator that starts at +0 is never −0, and x + (±0) = x for such an x.
     constexpr bool skipSeparating = totalLagrangian && !useArtificial;
-    const Real h = kernel_.h();
-    const Real eta2 = 0.01 * h * h;
-    const Real alpha = params_.alpha, beta = params_.beta;
     const Mat identity = Mat::Identity();
     // Momentum Z19 (17) / NUMERICS §3, over the full (both-directions) list, so each i is
     // written by one thread only:
@@ -273,9 +270,7 @@ Vec SolidSolver::internalAcceleration(std::size_t i) const {
         else
             T.setZero();
         if (vr < 0.0) {
-            const Real mu = h * vr / (r2 + eta2);
-            const Real rhoBar = 0.5 * (rhoi + p_.density[j]);
-            const Real Pi = (-alpha * c_ * mu + beta * mu * mu) / rhoBar;
+            const Real Pi = viscousPi(vr, r2, 0.5 * (rhoi + p_.density[j]));
             // T.diagonal() −= Π as one whole-matrix operation: Π ≥ +0 is finite, so Π I is
             // +0 off the diagonal and x − (+0) = x there. Element writes to the diagonal made
             // the vector reads of T below wait for the stores.
@@ -402,9 +397,6 @@ void SolidSolver::viscousPairPass() {
     // the per-side sum: the compiled per-side loop rounded m_j (T ∇W) otherwise (neither
     // m_j × term nor its FMA reproduces it), so the last bits differ.
     const std::size_t n = p_.size();
-    const Real h = kernel_.h();
-    const Real eta2 = 0.01 * h * h;
-    const Real alpha = params_.alpha, beta = params_.beta;
     const Mat identity = Mat::Identity();
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -423,9 +415,7 @@ void SolidSolver::viscousPairPass() {
                 const Real r2 = rij.squaredNorm();
                 const Real r = std::sqrt(r2);
                 const Vec gradW = kernel_.gradW(rij, r);
-                const Real mu = h * vr / (r2 + eta2);
-                const Real rhoBar = 0.5 * (rhoi + p_.density[j]);
-                const Real Pi = (-alpha * c_ * mu + beta * mu * mu) / rhoBar;
+                const Real Pi = viscousPi(vr, r2, 0.5 * (rhoi + p_.density[j]));
                 Mat T = Mat::Zero();
                 T.noalias() -= Pi * identity; // as internalAcceleration forms it
                 term = T * gradW;

@@ -171,6 +171,13 @@ class SolidSolver {
         return referencePairs() && params_.momentumForm == MomentumForm::TotalLagrangian &&
                !(params_.artificialStressEpsilon > 0.0);
     }
+    /// Monaghan (1992) Π_ij of an approaching pair (vr = v_ij·r_ij < 0), NUMERICS §2:
+    /// (−α c μ + β μ²)/ρ̄_ij, μ = h vr / (r² + 0.01 h²).
+    Real viscousPi(Real vr, Real r2, Real rhoBar) const {
+        const Real h = kernel_.h();
+        const Real mu = h * vr / (r2 + 0.01 * h * h);
+        return (-params_.alpha * c_ * mu + params_.beta * mu * mu) / rhoBar;
+    }
     /// The momentum-equation acceleration of particle i without gravity and F/m.
     template <MomentumForm Form, bool Artificial> Vec internalAcceleration(std::size_t i) const;
     void kickParticle(std::size_t i, Real halfDt, std::span<const Vec> externalForce);
