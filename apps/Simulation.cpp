@@ -444,7 +444,10 @@ void Simulation::summarise(io::RunReport& r, RunSummary& s, Real tReached, long 
         r.set("seconds_integration", t.integrate);
         r.set("fluid_list_rebuilds", fluid_->neighbourRebuilds());
     }
-    if (solid_) r.set("solid_list_builds", solid_->listBuilds());
+    if (solid_) {
+        r.set("solid_list_builds", solid_->listBuilds());
+        r.set("solid_team_steps", solid_->teamSteps());
+    }
     if (solid_ && !coupling_) {
         r.set("kinetic_energy", solid_->kineticEnergy());
         r.set("elastic_energy", solid_->elasticEnergy());

@@ -543,6 +543,7 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
     const std::size_t n = p_.size();
     const int team = chooseTeam();
     lastTeam_ = team;
+    if (team > 1) ++teamSteps_;
     list_.prepare(team, n);
     const double start = omp_get_wtime();
     const bool timed = ratesValid_; // not the step that also makes the first evaluation
@@ -565,9 +566,8 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
     const Real halfSkin = 0.5 * params_.neighbourSkin * kernel_.support();
     const Real moveLimit2 = halfSkin * halfSkin;
     // shared by the region's threads: the largest squared displacement from where the lists were
-    // built of the mid-step and of the end-of-step positions, and whether the end rebuilds
+    // built of the mid-step and of the end-of-step positions
     Real movedMid2 = 0.0, movedEnd2 = 0.0;
-    bool rebuild = true;
     // One parallel region per step. Its loops are all schedule(static) over the n particles,
     // so a thread gets the same particles in each; where a loop reads only what its own
     // particles' earlier loops wrote, it follows without a barrier (nowait).
@@ -631,14 +631,21 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
         reportBad(first);
         if (verlet) foldLargest(movedEnd2, moved2);
 #pragma omp barrier
-#pragma omp single
+            // After the barrier every thread reads the same shared flags, so each takes the same
+            // branches below and meets the same work-sharing constructs. No other thread reads the
+            // clock within the step: the master advances it without a barrier.
+#pragma omp master
         {
             time_ += dt;
             ++steps_;
-            rebuild = !referencePairs() && (!verlet || !(movedEnd2 <= moveLimit2));
-            // The check comes before the neighbour search sees a bad position; the grid is one
-            // O(n) counting sort, and throws for a runaway particle (rethrown after the region).
-            if (badParticle_ == n && !gridError_ && rebuild) {
+        }
+        const bool rebuild = !referencePairs() && (!verlet || !(movedEnd2 <= moveLimit2));
+        // The check comes before the neighbour search sees a bad position; the grid is one
+        // O(n) counting sort, and throws for a runaway particle (rethrown after the region).
+        // Without a rebuild (the reference pairs) there is nothing to wait for here.
+        if (badParticle_ == n && !gridError_ && rebuild) {
+#pragma omp single
+            {
                 try {
                     grid_.build(p_.position, listRadius());
                 } catch (...) {
@@ -666,11 +673,24 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
 }
 
 bool SolidSolver::particleOk(std::size_t i) const {
+    // Runs twice per particle per sub-step, so without a branch per entry: x − x is +0 for a
+    // finite x and NaN for ±∞ and NaN, so a sum of such differences is 0 exactly when every
+    // entry is finite (two partial sums, to shorten the chain of additions). Eigen's
+    // allFinite() tested and branched entry by entry (5 % of a floe run's time).
+    const Vec& x = p_.position[i];
+    const Vec& v = p_.velocity[i];
+    const Mat& s = p_.stress[i];
+    Real a = p_.stressZZ[i] - p_.stressZZ[i], b = 0.0;
+    for (int d = 0; d < kDim; ++d) {
+        a += (x[d] - x[d]) + (v[d] - v[d]);
+        for (int e = 0; e < kDim; ++e)
+            b += s(d, e) - s(d, e);
+    }
     const Real rho0 = material_.referenceDensity();
-    const Real lo = params_.densityMin * rho0, hi = params_.densityMax * rho0;
-    return p_.position[i].allFinite() && p_.velocity[i].allFinite() && p_.stress[i].allFinite() &&
-           std::isfinite(p_.stressZZ[i]) && p_.density[i] >= lo &&
-           p_.density[i] <= hi; // false for NaN too
+    const Real rho = p_.density[i];
+    // Non-short-circuit & on the comparisons (false for NaN too).
+    return ((a + b) == 0.0) & (rho >= params_.densityMin * rho0) &
+           (rho <= params_.densityMax * rho0);
 }
 
 void SolidSolver::reportBad(std::size_t first) {

@@ -86,6 +86,8 @@ class SolidSolver {
     /// How many times the current-configuration lists have been built (every step without a
     /// skin).
     long long listBuilds() const { return listBuilds_; }
+    /// How many steps ran on more than one thread (ThreadPolicy: how often the team won).
+    long long teamSteps() const { return teamSteps_; }
 
     /// How step() chooses its threads. The results are bit-for-bit the same whatever it
     /// chooses; only the speed differs.
@@ -209,6 +211,7 @@ class SolidSolver {
     /// Verlet lists (neighbourSkin > 0): the positions list_ was built at.
     Field<Vec> listPosition_;
     long long listBuilds_ = 0;
+    long long teamSteps_ = 0;
     bool ratesValid_ = false;
     Real time_ = 0.0;
     long long steps_ = 0;

@@ -225,6 +225,38 @@ TEST(SolidSolver, WatchdogNamesQuantityParticleAndTime) {
         s.mutableParticles().velocity[100][0] = NAN;
         EXPECT_THROW(s.step(s.stableTimeStep()), NumericalError);
     }
+    // Each entry the check reads, one at a time: an infinite (or NaN) stress component, σ_zz,
+    // position, velocity and an out-of-range density are each found. On particle 0 (clamped,
+    // at the plate's root) the message names it, as no lower-indexed neighbour it spoils within
+    // the step can be found first; a clamped particle's velocity is reset by the kick, so the
+    // velocity is spoiled on the last (free) particle and only the error is asked for.
+    const auto expectFound = [&](auto spoil, const char* what, bool particle0) {
+        SolidSolver s(plate.particles, plate.material, plate.dx);
+        s.step(s.stableTimeStep());
+        spoil(s.mutableParticles());
+        try {
+            s.step(s.stableTimeStep());
+            ADD_FAILURE() << "no NumericalError for " << what;
+        } catch (const NumericalError& e) {
+            const std::string msg = e.what();
+            if (particle0) {
+                EXPECT_NE(msg.find("particle 0 "), std::string::npos) << msg;
+            }
+            EXPECT_NE(msg.find(what), std::string::npos) << msg;
+        }
+    };
+    const Real inf = std::numeric_limits<Real>::infinity();
+    const std::size_t last = plate.particles.size() - 1;
+    ASSERT_TRUE(plate.particles.clamped[0]);
+    ASSERT_FALSE(plate.particles.clamped[last]);
+    expectFound([&](SolidParticles& p) { p.stress[0](0, 1) = inf; }, "stress is not finite", true);
+    expectFound([&](SolidParticles& p) { p.stress[0](1, 1) = -inf; }, "stress is not finite", true);
+    expectFound([&](SolidParticles& p) { p.stressZZ[0] = NAN; }, "stress is not finite", true);
+    // A non-finite position meets the Verlet lists' mid-step grid first, whose error names it
+    // ("cell grid: position of point 0 is not finite").
+    expectFound([&](SolidParticles& p) { p.position[0][1] = inf; }, "point 0 is not finite", false);
+    expectFound([&](SolidParticles& p) { p.density[0] = 1.0e9; }, "density", true);
+    expectFound([&](SolidParticles& p) { p.velocity[last][1] = -inf; }, "not finite", false);
 }
 
 TEST(SolidSolver, RejectsBadStepAndForceSize) {
