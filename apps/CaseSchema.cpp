@@ -53,6 +53,10 @@ const std::vector<KeySpec>& caseSchema() {
          "solid.momentum_form = total_lagrangian only: current (default: lists of the current "
          "configuration, density by continuity) | reference (the reference pairs at the current "
          "positions, density m / (V0 det F): no neighbour search in the sub-steps)"},
+        {"solid.threads", false,
+         "how each solid step picks its threads (results are the same to the bit): adaptive "
+         "(default: one thread or the run's team, whichever has been stepping faster, timed now "
+         "and then) | team (the team from 512 particles) | one"},
         {"solid.gravity", false,
          "body acceleration of the solid [m/s^2], one number per axis (default 0 0)"},
         {"solid.artificial_stress", false,

@@ -157,6 +157,7 @@ void Simulation::assemble(FluidSetup& fluid, SolidSetup& solid) {
         bodies_ = solid.bodies;
         solid_ = std::make_unique<SolidSolver>(std::move(solid.particles), solid.material, solid.dx,
                                                solid.params);
+        solid_->setThreadPolicy(solid.threads);
     }
     // The coupling attaches the ice's dummy layer after the walls, so the boundary sets keep
     // their order in the snapshots.

@@ -322,6 +322,15 @@ SolidSetup buildSolidCase(const CaseConfig& c) {
     SolidSetup s;
     s.material = readMaterial(c);
     s.params = readParameters(c);
+    const std::string threads = c.text("solid.threads", "adaptive");
+    if (threads == "adaptive")
+        s.threads = SolidSolver::ThreadPolicy::Adaptive;
+    else if (threads == "team")
+        s.threads = SolidSolver::ThreadPolicy::Team;
+    else if (threads == "one")
+        s.threads = SolidSolver::ThreadPolicy::One;
+    else
+        c.fail("solid.threads", "unknown choice; allowed: adaptive team one");
     s.dx = c.has("solid.dx") ? c.requiredReal("solid.dx", 1e-9, 1e3, "a positive spacing in metres")
                              : c.requiredReal("case.dx", 1e-9, 1e3, "a positive spacing in metres");
     s.plates = readPlates(c, s.dx);

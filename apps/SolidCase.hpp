@@ -10,6 +10,7 @@
 #include "solid/SolidBody.hpp"
 #include "solid/SolidParameters.hpp"
 #include "solid/SolidParticles.hpp"
+#include "solid/SolidSolver.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -28,6 +29,8 @@ struct GrayCantilever {
 struct SolidSetup {
     ElasticMaterial material{1.0, 0.0, 1.0};
     SolidParameters params;
+    /// solid.threads: how each step chooses one thread or the team (results the same).
+    SolidSolver::ThreadPolicy threads = SolidSolver::ThreadPolicy::Adaptive;
     SolidParticles particles;
     Real dx = 0.0;
     std::size_t clamped = 0;

@@ -13,7 +13,9 @@
 /// second of wall time (items_per_second) and the process CPU time per step;
 /// solidGateStepSkin the same with Verlet lists of skin 0, 2, 5 and 10 % of the kernel support
 /// (list_builds_per_step: how often they were rebuilt); solidGateStepReference the default
-/// against SolidPairs::Reference (the viscosity over the reference pairs, no list). Run:
+/// against SolidPairs::Reference (the viscosity over the reference pairs, no list);
+/// solidFloeStep the floe_flexure plate (1600 particles, 4 layers, h_s = dx_s) as that case
+/// runs it, on 1 and 2 threads. Run:
 ///   build/release/bench/bench_solid_step --benchmark_filter=solidGateStep
 ///     --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 
@@ -112,6 +114,47 @@ void gateStep(benchmark::State& state, SolidSolver::ThreadPolicy policy) {
     omp_set_num_threads(threadsBefore); // the other benchmarks take theirs from OMP_NUM_THREADS
 }
 
+// The floe_flexure plate (cases/floe_flexure: 1.0 m x 10 mm, rho 500, E = 500 MPa, nu = 0.3,
+// 2.5 mm spacing = 4 layers, h_s = 1.0 dx_s, alpha = 1, reference pairs, step factor 0.55),
+// floating free under gravity and the still water's pressure on its bottom face (rho_w g x
+// draft over one spacing, N/m): the solid's share of the shipped floe case without the water.
+void solidFloeStep(benchmark::State& state) {
+    const int threadsBefore = omp_get_max_threads();
+    omp_set_num_threads(static_cast<int>(state.range(0)));
+    const Real length = 1.0, thickness = 0.010, dx = 0.0025, g = 9.81;
+    const ElasticMaterial material(500.0e6, 0.3, 500.0);
+    Vec lo = Vec::Zero(), hi = Vec::Zero();
+    lo[0] = 1.0;
+    hi[0] = 1.0 + length;
+    lo[kUp] = 0.245;
+    hi[kUp] = 0.245 + thickness;
+    SolidParticles particles = PlateBuilder::rectangle(lo, hi, dx, material.referenceDensity());
+    Field<Vec> load(particles.size(), Vec::Zero());
+    const Real draft = thickness * material.referenceDensity() / 1000.0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+        if (particles.position[i][kUp] < lo[kUp] + dx) load[i][kUp] = 1000.0 * g * draft * dx;
+    SolidParameters parameters;
+    parameters.kappa = 1.0;
+    parameters.dtFactor = 0.55;
+    parameters.gravity[kUp] = -g;
+    parameters.pairs = SolidPairs::Reference;
+    SolidSolver solver(std::move(particles), material, dx, parameters);
+    solver.setThreadPolicy(SolidSolver::ThreadPolicy::Team);
+    const Real dt = solver.stableTimeStep();
+    for (int k = 0; k < 20; ++k)
+        solver.step(dt, load);
+    long steps = 0;
+    for (auto _ : state) {
+        solver.step(dt, load);
+        ++steps;
+    }
+    const auto np = static_cast<double>(solver.particles().size());
+    state.SetItemsProcessed(static_cast<long>(np) * steps);
+    state.counters["particles"] = np;
+    state.counters["threads"] = static_cast<double>(state.range(0));
+    omp_set_num_threads(threadsBefore);
+}
+
 // The team whenever there are enough particles: what one and two threads cost.
 void solidGateStep(benchmark::State& state) {
     gateStep(state, SolidSolver::ThreadPolicy::Team);
@@ -155,6 +198,14 @@ BENCHMARK(solidGateStep)
     ->Name("solidGateStepReference")
     ->ArgsProduct({{8}, {1, 2}, {0}, {0, 1}})
     ->ArgNames({"layers", "threads", "skin_percent", "reference_pairs"})
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+BENCHMARK(solidFloeStep)
+    ->ArgsProduct({{1, 2}})
+    ->ArgNames({"threads"})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0)
     ->MeasureProcessCPUTime()

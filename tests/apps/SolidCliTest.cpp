@@ -259,3 +259,28 @@ TEST(SolidCli, SolidPairsTakesItsTwoChoicesAndNeedsTheTotalLagrangianForm) {
         run("run " + f.string() + badOut + " --solid.pairs=reference --solid.momentum_form=z19"),
         bad, {"solid.pairs", "total_lagrangian"});
 }
+
+TEST(SolidCli, SolidThreadsChoosesThePolicyAndRefusesOthers) {
+    floe::test::TempDir tmp;
+    const fs::path out = tmp.path() / "out";
+    const auto f = writeCase(tmp.path(), tinyPlate(out));
+    // 2400 particles (above the 512 where a team may run) for 0.5 ms on two threads
+    auto teamSteps = [&](const std::string& choice) {
+        const Result r = run("run " + f.string() +
+                             " --no-progress --no-plots --threads 2 --case.dx=0.001 "
+                             "--case.t_end=0.0005 --solid.threads=" +
+                             choice);
+        EXPECT_EQ(r.code, 0) << r.output;
+        std::ifstream report(out / "run.json");
+        std::stringstream json;
+        json << report.rdbuf();
+        return jsonNumber(json.str(), "solid_team_steps");
+    };
+    EXPECT_EQ(teamSteps("one"), 0.0);
+    EXPECT_GT(teamSteps("team"), 10.0);
+    EXPECT_GE(teamSteps("adaptive"), 0.0);
+    const fs::path bad = tmp.path() / "bad";
+    expectInputError(
+        run("run " + f.string() + " --output.dir=" + bad.string() + " --solid.threads=four"), bad,
+        {"command line", "solid.threads", "adaptive team one"});
+}

@@ -252,8 +252,9 @@ TEST(SolidSolver, WatchdogNamesQuantityParticleAndTime) {
     expectFound([&](SolidParticles& p) { p.stress[0](0, 1) = inf; }, "stress is not finite", true);
     expectFound([&](SolidParticles& p) { p.stress[0](1, 1) = -inf; }, "stress is not finite", true);
     expectFound([&](SolidParticles& p) { p.stressZZ[0] = NAN; }, "stress is not finite", true);
-    // A non-finite position meets the Verlet lists' mid-step grid first, whose error names it
-    // ("cell grid: position of point 0 is not finite").
+    // A non-finite position meets the grid of the fresh evaluation first (mutableParticles()
+    // invalidates the rates), whose error names it ("cell grid: position of point 0 is not
+    // finite").
     expectFound([&](SolidParticles& p) { p.position[0][1] = inf; }, "point 0 is not finite", false);
     expectFound([&](SolidParticles& p) { p.density[0] = 1.0e9; }, "density", true);
     expectFound([&](SolidParticles& p) { p.velocity[last][1] = -inf; }, "not finite", false);
