@@ -149,6 +149,13 @@ double jsonNumber(const std::string& json, const std::string& key) {
     const auto at = json.find("\"" + key + "\": ");
     return at == std::string::npos ? std::nan("") : std::stod(json.substr(at + key.size() + 4));
 }
+/// jsonNumber of the run.json in the output folder `out`.
+double reportNumber(const fs::path& out, const std::string& key) {
+    std::ifstream report(out / "run.json");
+    std::stringstream json;
+    json << report.rdbuf();
+    return jsonNumber(json.str(), key);
+}
 } // namespace
 
 TEST(SolidCli, StepFactorSetsTheSolidTimeStep) {
@@ -160,10 +167,7 @@ TEST(SolidCli, StepFactorSetsTheSolidTimeStep) {
     auto timeStep = [&](const std::string& extra) {
         const Result r = run("run " + f.string() + " --no-progress --no-plots" + extra);
         EXPECT_EQ(r.code, 0) << r.output;
-        std::ifstream report(out / "run.json");
-        std::stringstream json;
-        json << report.rdbuf();
-        return jsonNumber(json.str(), "time_step");
+        return reportNumber(out, "time_step");
     };
     const double dflt = timeStep(""), half = timeStep(" --solid.cfl=0.15");
     ASSERT_TRUE(dflt > 0.0) << dflt;
@@ -242,10 +246,7 @@ TEST(SolidCli, SolidPairsTakesItsTwoChoicesAndNeedsTheTotalLagrangianForm) {
     auto listBuilds = [&](const std::string& extra) {
         const Result r = run("run " + f.string() + " --no-progress --no-plots" + extra);
         EXPECT_EQ(r.code, 0) << r.output;
-        std::ifstream report(out / "run.json");
-        std::stringstream json;
-        json << report.rdbuf();
-        return jsonNumber(json.str(), "solid_list_builds");
+        return reportNumber(out, "solid_list_builds");
     };
     // run.json counts the current-configuration list builds: one per step by default, none
     // with the reference pairs
@@ -271,10 +272,7 @@ TEST(SolidCli, SolidThreadsChoosesThePolicyAndRefusesOthers) {
                              "--case.t_end=0.0005 --solid.threads=" +
                              choice);
         EXPECT_EQ(r.code, 0) << r.output;
-        std::ifstream report(out / "run.json");
-        std::stringstream json;
-        json << report.rdbuf();
-        return jsonNumber(json.str(), "solid_team_steps");
+        return reportNumber(out, "solid_team_steps");
     };
     EXPECT_EQ(teamSteps("one"), 0.0);
     EXPECT_GT(teamSteps("team"), 10.0);
