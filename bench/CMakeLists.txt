@@ -5,3 +5,5 @@ target_link_libraries(bench_solid_step PRIVATE floesph_solid benchmark::benchmar
 add_executable(bench_wave_tank WaveTankBenchmark.cpp)
 target_link_libraries(bench_wave_tank PRIVATE floesph_app benchmark::benchmark floesph_warnings)
 target_compile_definitions(bench_wave_tank PRIVATE FLOESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(bench_solid_layout SolidLayoutBenchmark.cpp)
+target_link_libraries(bench_solid_layout PRIVATE floesph_core benchmark::benchmark floesph_warnings OpenMP::OpenMP_CXX)
