@@ -6,7 +6,7 @@
 # Usage: scripts/peer-gate.sh SPHINXSYS_BIN [ROUNDS] [OUTDIR]
 #   SPHINXSYS_BIN  SPHinXsys's test_2d_elastic_gate, built with its resolution read from the
 #                  environment variable SPH_GATE_DIVISOR (global_resolution = Gate_width / it);
-#                  how it was built: docs/PERFORMANCE.md, "The peer on this machine, 2026-12-24"
+#                  how it was built: docs/PERFORMANCE.md, "The peer rebuilt on this host"
 #   ROUNDS         rounds of the three runs (default 3: the medians of three)
 #   OUTDIR         where the FloeSPH runs write (default /tmp/peer-gate)
 # Needs build/release/floesph (scripts/setup.sh release) and both cores free. Prints each
