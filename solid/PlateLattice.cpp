@@ -1,0 +1,304 @@
+#include "solid/PlateLattice.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <utility>
+
+namespace floe {
+
+bool PlateLattice::build(std::span<const Vec> X, const NeighbourList& pairs,
+                         std::span<const Vec> weight, std::span<const Vec> weightBack, Real dx) {
+    *this = PlateLattice{};
+    const std::size_t n = X.size();
+    if (n == 0 || pairs.size() != n || weight.size() != pairs.pairCount() ||
+        weightBack.size() != pairs.pairCount() || !(dx > 0.0))
+        return false;
+    // 1. The rectangles: runs of particles on one row at dx apart (x fastest), then whole rows
+    // of the same length dx above one another.
+    const Real tol = 1.0e-6 * dx;
+    auto at = [&](std::size_t k, Real x, Real y) {
+        return std::abs(X[k][0] - x) <= tol && std::abs(X[k][1] - y) <= tol;
+    };
+    std::vector<Block> blocks;
+    std::vector<std::size_t> blockOf(n);
+    std::vector<long> column(n), row(n);
+    for (std::size_t first = 0; first < n;) {
+        const Real x0 = X[first][0], y0 = X[first][1];
+        std::size_t nx = 1;
+        while (first + nx < n && at(first + nx, x0 + static_cast<Real>(nx) * dx, y0))
+            ++nx;
+        std::size_t ny = 1;
+        for (;; ++ny) {
+            const std::size_t start = first + ny * nx;
+            if (start + nx > n) break;
+            bool whole = true;
+            for (std::size_t c = 0; c < nx && whole; ++c)
+                whole = at(start + c, x0 + static_cast<Real>(c) * dx,
+                           y0 + static_cast<Real>(ny) * dx);
+            if (!whole) break;
+        }
+        Block b;
+        b.first = first;
+        b.count = nx * ny;
+        for (std::size_t k = 0; k < b.count; ++k) {
+            blockOf[first + k] = blocks.size();
+            column[first + k] = static_cast<long>(k % nx);
+            row[first + k] = static_cast<long>(k / nx);
+        }
+        b.offset.assign(1, static_cast<std::ptrdiff_t>(nx)); // the row length, for now
+        blocks.push_back(std::move(b));
+        first += nx * ny;
+    }
+    // 2. The slots: every lattice offset a pair has, all pairs within one rectangle.
+    std::vector<std::pair<long, long>> offsets; // (b, a): sorted, rows first
+    for (std::size_t i = 0; i < n; ++i)
+        for (Index j : pairs.of(i)) {
+            const std::size_t js = static_cast<std::size_t>(j);
+            if (blockOf[js] != blockOf[i]) return false;
+            offsets.emplace_back(row[js] - row[i], column[js] - column[i]);
+        }
+    std::sort(offsets.begin(), offsets.end());
+    offsets.erase(std::unique(offsets.begin(), offsets.end()), offsets.end());
+    if (offsets.empty()) return false; // isolated particles: nothing to gain
+    // The kernels are compiled for a few slot counts (kFixedSlots): the real slots come first,
+    // then slots of offset (0, 0) with zero weights up to the next such count.
+    std::size_t S = offsets.size();
+    for (std::size_t fixed : kFixedSlots)
+        if (fixed >= S) {
+            S = fixed;
+            break;
+        }
+    const std::size_t realSlots = offsets.size();
+    std::size_t pad = 0;
+    for (Block& b : blocks) {
+        const std::ptrdiff_t nx = b.offset[0];
+        b.offset.resize(S);
+        for (std::size_t s = 0; s < realSlots; ++s) {
+            b.offset[s] = offsets[s].second + offsets[s].first * nx;
+            pad = std::max(pad, static_cast<std::size_t>(std::abs(b.offset[s])));
+        }
+    }
+    // 3. The weights by slot.
+    gx_.assign(S * n, 0.0);
+    gy_ = bx_ = by_ = valid_ = gx_;
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto list = pairs.of(i);
+        const std::size_t k0 = pairs.offsets()[i];
+        for (std::size_t k = 0; k < list.size(); ++k) {
+            const std::size_t js = static_cast<std::size_t>(list[k]);
+            const std::pair<long, long> ab(row[js] - row[i], column[js] - column[i]);
+            const std::size_t s = static_cast<std::size_t>(
+                std::lower_bound(offsets.begin(), offsets.end(), ab) - offsets.begin());
+            const std::size_t e = s * n + i;
+            gx_[e] = weight[k0 + k][0];
+            gy_[e] = weight[k0 + k][1];
+            bx_[e] = weightBack[k0 + k][0];
+            by_[e] = weightBack[k0 + k][1];
+            valid_[e] = 1.0;
+        }
+    }
+    n_ = n;
+    pad_ = pad;
+    slotA_.assign(S, 0);
+    slotB_.assign(S, 0);
+    for (std::size_t s = 0; s < realSlots; ++s) {
+        slotA_[s] = static_cast<int>(offsets[s].second);
+        slotB_[s] = static_cast<int>(offsets[s].first);
+    }
+    blocks_ = std::move(blocks);
+    for (std::vector<Real>* f : {&cx_, &cy_, &mx_, &my_, &vx_, &vy_, &rho_, &p00_, &p01_, &p10_,
+                                 &p11_, &mass_, &vol0_})
+        f->assign(n + 2 * pad, 0.0);
+    return true;
+}
+
+std::pair<std::ptrdiff_t, std::ptrdiff_t> PlateLattice::myShare(const Block& b) {
+    // Contiguous shares by thread, of the block alone: the kernels end with a barrier, so no
+    // later loop depends on which thread computed which particle.
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+    return {static_cast<std::ptrdiff_t>(b.first + b.count * t / nt),
+            static_cast<std::ptrdiff_t>(b.first + b.count * (t + 1) / nt)};
+}
+
+template <std::size_t FixedS> void PlateLattice::deformationOf(std::span<Mat> F) const {
+    const std::size_t S = FixedS > 0 ? FixedS : slotCount(), n = n_;
+    const Real* __restrict x = cx_.data() + pad_;
+    const Real* __restrict y = cy_.data() + pad_;
+    const Real* __restrict gx = gx_.data();
+    const Real* __restrict gy = gy_.data();
+    Mat* __restrict out = F.data();
+    for (const Block& blk : blocks_) {
+        const std::ptrdiff_t* offset = blk.offset.data();
+        const auto [begin, end] = myShare(blk);
+#pragma omp simd
+        for (std::ptrdiff_t i = begin; i < end; ++i) {
+            Real f00 = 0.0, f01 = 0.0, f10 = 0.0, f11 = 0.0;
+            const Real xi = x[i], yi = y[i];
+#pragma GCC unroll 24
+            for (std::size_t s = 0; s < S; ++s) {
+                const std::ptrdiff_t j = i + offset[s];
+                const std::size_t e = s * n + static_cast<std::size_t>(i);
+                const Real a = gx[e], b = gy[e];
+                const Real ex = x[j] - xi, ey = y[j] - yi;
+                f00 += ex * a;
+                f01 += ex * b;
+                f10 += ey * a;
+                f11 += ey * b;
+            }
+            Mat& Fi = out[i];
+            Fi(0, 0) = f00;
+            Fi(0, 1) = f01;
+            Fi(1, 0) = f10;
+            Fi(1, 1) = f11;
+        }
+    }
+#pragma omp barrier
+}
+
+template <std::size_t FixedS>
+void PlateLattice::ratesOf(std::span<Mat> Fdot, std::span<Mat> F) const {
+    const std::size_t S = FixedS > 0 ? FixedS : slotCount(), n = n_;
+    const Real* __restrict x = mx_.data() + pad_;
+    const Real* __restrict y = my_.data() + pad_;
+    const Real* __restrict u = vx_.data() + pad_;
+    const Real* __restrict w = vy_.data() + pad_;
+    const Real* __restrict gx = gx_.data();
+    const Real* __restrict gy = gy_.data();
+    Mat* __restrict outF = F.data();
+    Mat* __restrict outD = Fdot.data();
+    for (const Block& blk : blocks_) {
+        const std::ptrdiff_t* offset = blk.offset.data();
+        const auto [begin, end] = myShare(blk);
+#pragma omp simd
+        for (std::ptrdiff_t i = begin; i < end; ++i) {
+            Real f00 = 0.0, f01 = 0.0, f10 = 0.0, f11 = 0.0;
+            Real d00 = 0.0, d01 = 0.0, d10 = 0.0, d11 = 0.0;
+            const Real xi = x[i], yi = y[i], ui = u[i], wi = w[i];
+#pragma GCC unroll 24
+            for (std::size_t s = 0; s < S; ++s) {
+                const std::ptrdiff_t j = i + offset[s];
+                const std::size_t e = s * n + static_cast<std::size_t>(i);
+                const Real a = gx[e], b = gy[e];
+                const Real ex = x[j] - xi, ey = y[j] - yi, eu = u[j] - ui, ew = w[j] - wi;
+                d00 += eu * a;
+                d01 += eu * b;
+                d10 += ew * a;
+                d11 += ew * b;
+                f00 += ex * a;
+                f01 += ex * b;
+                f10 += ey * a;
+                f11 += ey * b;
+            }
+            Mat& Fi = outF[i];
+            Fi(0, 0) = f00;
+            Fi(0, 1) = f01;
+            Fi(1, 0) = f10;
+            Fi(1, 1) = f11;
+            Mat& Di = outD[i];
+            Di(0, 0) = d00;
+            Di(0, 1) = d01;
+            Di(1, 0) = d10;
+            Di(1, 1) = d11;
+        }
+    }
+#pragma omp barrier
+}
+
+template <std::size_t FixedS>
+void PlateLattice::momentumOf(const WendlandC2& kernel, const LatticeViscosity& viscosity,
+                              std::span<Vec> acceleration) const {
+    const std::size_t S = FixedS > 0 ? FixedS : slotCount(), n = n_;
+    const Real* __restrict x = cx_.data() + pad_;
+    const Real* __restrict y = cy_.data() + pad_;
+    const Real* __restrict u = vx_.data() + pad_;
+    const Real* __restrict w = vy_.data() + pad_;
+    const Real* __restrict rho = rho_.data() + pad_;
+    const Real* __restrict m = mass_.data() + pad_;
+    const Real* __restrict V0 = vol0_.data() + pad_;
+    const Real* __restrict P00 = p00_.data() + pad_;
+    const Real* __restrict P01 = p01_.data() + pad_;
+    const Real* __restrict P10 = p10_.data() + pad_;
+    const Real* __restrict P11 = p11_.data() + pad_;
+    const Real* __restrict gx = gx_.data();
+    const Real* __restrict gy = gy_.data();
+    const Real* __restrict bx = bx_.data();
+    const Real* __restrict by = by_.data();
+    const Real* __restrict valid = valid_.data();
+    Vec* __restrict out = acceleration.data();
+    const Real h = kernel.h(), eta2 = 0.01 * h * h;
+    const Real alphaC = viscosity.alpha * viscosity.soundSpeed, beta = viscosity.beta;
+    for (const Block& blk : blocks_) {
+        const std::ptrdiff_t* offset = blk.offset.data();
+        const auto [begin, end] = myShare(blk);
+#pragma omp simd
+        for (std::ptrdiff_t i = begin; i < end; ++i) {
+            const Real xi = x[i], yi = y[i], ui = u[i], wi = w[i], rhoi = rho[i], Vi = V0[i];
+            const Real q00 = P00[i], q01 = P01[i], q10 = P10[i], q11 = P11[i];
+            Real ax = 0.0, ay = 0.0, fx = 0.0, fy = 0.0;
+#pragma GCC unroll 24
+            for (std::size_t s = 0; s < S; ++s) {
+                const std::ptrdiff_t j = i + offset[s];
+                const std::size_t e = s * n + static_cast<std::size_t>(i);
+                // Monaghan (1992) viscosity on approaching pairs (NUMERICS §2):
+                // −Π_ij ∇_i W_ij, Π = (−α c μ + β μ²)/ρ̄, μ = h v_ij·r_ij / (r² + 0.01 h²).
+                const Real rx = xi - x[j], ry = yi - y[j];
+                const Real vr = (ui - u[j]) * rx + (wi - w[j]) * ry;
+                const Real r2 = rx * rx + ry * ry;
+                const Real dw = kernel.dWdrOverR(std::sqrt(r2));
+                const Real mu = h * vr / (r2 + eta2);
+                const Real Pi = (-alphaC * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
+                const bool approaching = (vr < 0.0) & (valid[e] != 0.0);
+                const Real c = approaching ? -Pi * dw * m[j] : 0.0;
+                ax += c * rx;
+                ay += c * ry;
+                // V⁰_i P_i g⁰_ij − V⁰_j P_j g⁰_ji (MomentumForm::TotalLagrangian)
+                const Real a = gx[e], b = gy[e], a2 = bx[e], b2 = by[e];
+                fx += Vi * (q00 * a + q01 * b) - V0[j] * (P00[j] * a2 + P01[j] * b2);
+                fy += Vi * (q10 * a + q11 * b) - V0[j] * (P10[j] * a2 + P11[j] * b2);
+            }
+            Vec& ai = out[i];
+            ai[0] = ax + fx / m[i];
+            ai[1] = ay + fy / m[i];
+        }
+    }
+#pragma omp barrier
+}
+
+// The slot counts compiled with a constant count (kFixedSlots), others with a count read at run
+// time (not vectorised by GCC 12: an inner loop of unknown length).
+void PlateLattice::deformation(std::span<Mat> F) const {
+    switch (slotCount()) {
+    case 8: return deformationOf<8>(F);
+    case 12: return deformationOf<12>(F);
+    case 20: return deformationOf<20>(F);
+    case 24: return deformationOf<24>(F);
+    default: return deformationOf<0>(F);
+    }
+}
+
+void PlateLattice::rates(std::span<Mat> Fdot, std::span<Mat> F) const {
+    switch (slotCount()) {
+    case 8: return ratesOf<8>(Fdot, F);
+    case 12: return ratesOf<12>(Fdot, F);
+    case 20: return ratesOf<20>(Fdot, F);
+    case 24: return ratesOf<24>(Fdot, F);
+    default: return ratesOf<0>(Fdot, F);
+    }
+}
+
+void PlateLattice::momentum(const WendlandC2& kernel, const LatticeViscosity& viscosity,
+                            std::span<Vec> acceleration) const {
+    switch (slotCount()) {
+    case 8: return momentumOf<8>(kernel, viscosity, acceleration);
+    case 12: return momentumOf<12>(kernel, viscosity, acceleration);
+    case 20: return momentumOf<20>(kernel, viscosity, acceleration);
+    case 24: return momentumOf<24>(kernel, viscosity, acceleration);
+    default: return momentumOf<0>(kernel, viscosity, acceleration);
+    }
+}
+
+} // namespace floe

@@ -1,0 +1,113 @@
+#pragma once
+/// \file PlateLattice.hpp
+/// The total-Lagrangian solid's reference pairs laid out by lattice slot, for loops that the
+/// compiler vectorises across particles (issue 15; docs/PERFORMANCE.md, "The plate lattice").
+///
+/// Every solid is built from `solid.plate` rectangles (PlateBuilder: a lattice of spacing Δx,
+/// x fastest), and with SolidPairs::Reference its pairs never change. Within one rectangle of
+/// nx columns the neighbour at lattice offset (a, b) of particle i is particle i + a + b nx,
+/// the same index offset for every particle: a "slot". With the fields as arrays of doubles,
+/// padded at both ends, and the reference weights g⁰_ij, g⁰_ji per slot (zero where the pair is
+/// not in the reference list: at the rectangle's edges, or a diagonal neighbour beyond the
+/// support), a pair sum becomes a loop over particles with contiguous loads and no gathers.
+///
+/// The slot sums add the same terms as SolidSolver's pair-list sums, in another order (the
+/// slots' order, not the cell-grid order of the list) and with +0 for the absent pairs, so they
+/// agree with them to round-off, not bit for bit. A neighbour that is not in the list still has
+/// its fields read (another particle of the array, or the zero padding), multiplied by a zero
+/// weight: a non-finite field there can turn a sum NaN that the list would have left finite;
+/// the step's watchdog fails either way.
+#include "core/Kernel.hpp"
+#include "core/NeighbourList.hpp"
+#include "core/Types.hpp"
+
+#include <cstddef>
+#include <span>
+#include <utility>
+#include <vector>
+
+namespace floe {
+
+/// Monaghan (1992) viscosity constants of the solid (SolidSolver::viscousPi).
+struct LatticeViscosity {
+    Real alpha = 0.0, beta = 0.0, soundSpeed = 0.0;
+};
+
+class PlateLattice {
+  public:
+    /// Lays out `pairs` (the reference pairs of X, symmetric: (i, j) with (j, i)) and their
+    /// weights g⁰_ij (`weight`, per list entry) and g⁰_ji (`weightBack`) by slot, when every
+    /// particle belongs to a rectangle of the lattice of spacing dx numbered x fastest and every
+    /// pair joins two particles of one rectangle; returns false and holds nothing otherwise
+    /// (two plates that touch, a solid not from PlateBuilder).
+    bool build(std::span<const Vec> X, const NeighbourList& pairs, std::span<const Vec> weight,
+               std::span<const Vec> weightBack, Real dx);
+    bool active() const { return !blocks_.empty(); }
+    std::size_t size() const { return n_; }
+    std::size_t slotCount() const { return slotA_.size(); }
+    std::size_t blockCount() const { return blocks_.size(); }
+
+    // Fields, written by particle (by the thread that owns it) and read as neighbours.
+    void setPosition(std::size_t i, const Vec& x) {
+        cx_[pad_ + i] = x[0];
+        cy_[pad_ + i] = x[1];
+    }
+    void setMidPosition(std::size_t i, const Vec& x) {
+        mx_[pad_ + i] = x[0];
+        my_[pad_ + i] = x[1];
+    }
+    /// v^{n+½}: the drift's velocities and those of the momentum sum's viscosity.
+    void setVelocity(std::size_t i, const Vec& v) {
+        vx_[pad_ + i] = v[0];
+        vy_[pad_ + i] = v[1];
+    }
+    void setDensity(std::size_t i, Real rho) { rho_[pad_ + i] = rho; }
+    /// P_i, the first Piola–Kirchhoff stress.
+    void setStress(std::size_t i, const Mat& P) {
+        p00_[pad_ + i] = P(0, 0);
+        p01_[pad_ + i] = P(0, 1);
+        p10_[pad_ + i] = P(1, 0);
+        p11_[pad_ + i] = P(1, 1);
+    }
+    /// m_i and V⁰_i (fixed by the case; set again when the particles are changed).
+    void setMassAndVolume(std::size_t i, Real mass, Real volume0) {
+        mass_[pad_ + i] = mass;
+        vol0_[pad_ + i] = volume0;
+    }
+
+    // Pair sums, work-shared over the particles (call from every thread of a parallel region,
+    // or from one thread outside any); each ends with a barrier.
+    /// F_i = Σ_j (x_j − x_i) ⊗ g⁰_ij at the positions of setPosition.
+    void deformation(std::span<Mat> F) const;
+    /// Ḟ_i = Σ_j (v_j − v_i) ⊗ g⁰_ij and F_i at the mid-step positions (setMidPosition).
+    void rates(std::span<Mat> Fdot, std::span<Mat> F) const;
+    /// The total-Lagrangian momentum with the viscosity of every approaching pair (the terms of
+    /// SolidSolver::internalAcceleration with the reference pairs and no artificial stress):
+    ///   a_i = Σ_j m_j (−Π_ij ∇_i W_ij) + (1/m_i) Σ_j (V⁰_i P_i g⁰_ij − V⁰_j P_j g⁰_ji).
+    void momentum(const WendlandC2& kernel, const LatticeViscosity& viscosity,
+                  std::span<Vec> acceleration) const;
+
+  private:
+    /// Slot counts with kernels compiled for that count (the others run unvectorised).
+    static constexpr std::size_t kFixedSlots[] = {8, 12, 20, 24};
+    template <std::size_t FixedS> void deformationOf(std::span<Mat> F) const;
+    template <std::size_t FixedS> void ratesOf(std::span<Mat> Fdot, std::span<Mat> F) const;
+    template <std::size_t FixedS>
+    void momentumOf(const WendlandC2& kernel, const LatticeViscosity& viscosity,
+                    std::span<Vec> acceleration) const;
+    struct Block {
+        std::size_t first = 0, count = 0;
+        std::vector<std::ptrdiff_t> offset; ///< index offset of each slot, a + b nx
+    };
+    /// This thread's part [begin, end) of a block's particles.
+    static std::pair<std::ptrdiff_t, std::ptrdiff_t> myShare(const Block& b);
+    std::size_t n_ = 0, pad_ = 0;
+    std::vector<int> slotA_, slotB_; ///< lattice offset (a, b) of each slot
+    std::vector<Block> blocks_;
+    // per slot s and particle i, at s n + i: g⁰_ij, g⁰_ji, and 1 where (i, j) is a pair
+    std::vector<Real> gx_, gy_, bx_, by_, valid_;
+    // padded fields, at pad_ + i
+    std::vector<Real> cx_, cy_, mx_, my_, vx_, vy_, rho_, p00_, p01_, p10_, p11_, mass_, vol0_;
+};
+
+} // namespace floe
