@@ -102,6 +102,13 @@ SolidSolver::SolidSolver(SolidParticles particles, const ElasticMaterial& materi
         }
         stressPK1_.assign(n, Mat::Zero());
         deformation_.assign(n, Mat::Identity());
+        // The lattice path computes the viscosity per side, which gives the pair-list pass's
+        // terms (Π_ij = Π_ji, ∇_j W_ji = −∇_i W_ij), and has no hourglass term.
+        if (viscousByPairs() && !hourglass &&
+            lattice_.build(refPosition_, refList_, refWeight_, refWeightBack_, dx_)) {
+            midDeformation_.assign(n, Mat::Identity());
+            syncLattice();
+        }
         if (viscousByPairs()) {
             // The list holds both (i, j) and (j, i): the distance test is symmetric.
             refMirror_.resize(pairs);
@@ -120,6 +127,15 @@ SolidSolver::SolidSolver(SolidParticles particles, const ElasticMaterial& materi
                 }
             }
         }
+    }
+}
+
+void SolidSolver::syncLattice() {
+    if (!lattice_.active()) return;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+        lattice_.setPosition(i, p_.position[i]);
+        lattice_.setVelocity(i, laggedVelocity_[i]);
+        lattice_.setMassAndVolume(i, p_.mass[i], refVolume_[i]);
     }
 }
 
@@ -198,8 +214,9 @@ void SolidSolver::timeStep(int team, double seconds) {
 
 void SolidSolver::prepareParticle(std::size_t i) {
     const bool totalLagrangian = params_.momentumForm == MomentumForm::TotalLagrangian;
+    const bool lattice = usesPlateLattice(); // F_i is then in deformation_ (computeAcceleration)
     Mat F;
-    if (totalLagrangian) F = deformationGradient(i, p_.position);
+    if (totalLagrangian) F = lattice ? deformation_[i] : deformationGradient(i, p_.position);
     if (params_.law == ConstitutiveLaw::SaintVenantKirchhoff) {
         // Hyper-elastic: σ is a function of the current F, set here before anything reads it
         // (advanceParticle then leaves it alone).
@@ -222,6 +239,10 @@ void SolidSolver::prepareParticle(std::size_t i) {
         // Saint Venant–Kirchhoff this is F S to round-off.
         deformation_[i] = F;
         stressPK1_[i] = F.determinant() * p_.stress[i] * F.inverse().transpose();
+    }
+    if (lattice) {
+        lattice_.setDensity(i, p_.density[i]);
+        lattice_.setStress(i, stressPK1_[i]);
     }
 }
 
@@ -335,6 +356,7 @@ void SolidSolver::restore(const SolidSolverState& s) {
     time_ = s.time;
     steps_ = s.steps;
     ratesValid_ = s.ratesValid;
+    syncLattice();
     if (!ratesValid_ || referencePairs()) return;
     // The same grid and lists the last step built at these positions (one thread builds the
     // same lists as a team).
@@ -368,9 +390,16 @@ void SolidSolver::computeAcceleration(bool rebuild) {
     // its own particles, which are all it reads until the barrier after the next loop.
     if (rebuild) buildList(p_.position);
     const std::size_t n = p_.size();
+    const bool lattice = usesPlateLattice();
+    if (lattice) lattice_.deformation(deformation_);
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
         prepareParticle(i);
+    if (lattice) {
+        lattice_.momentum(kernel_, LatticeViscosity{params_.alpha, params_.beta, c_},
+                          accInternal_);
+        return;
+    }
     if (viscousByPairs()) viscousPairPass();
     const bool art = params_.artificialStressEpsilon > 0.0;
     switch (params_.momentumForm) {
@@ -516,8 +545,9 @@ template <bool Xsph> void SolidSolver::driftRates(std::size_t i) {
     }
 }
 
-void SolidSolver::advanceParticle(std::size_t i, Real dt) {
+void SolidSolver::advanceParticle(std::size_t i, Real dt, bool latticeRates) {
     const Real halfDt = 0.5 * dt;
+    if (latticeRates) gradient_[i] = gradient_[i] * midDeformation_[i].inverse(); // Ḟ F⁻¹
     const Mat& L = gradient_[i];
     p_.strainRate[i] = HookeJaumann::strainRate(L);
     p_.spin[i] = HookeJaumann::spin(L);
@@ -551,6 +581,7 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
         for (std::size_t i = 0; i < n; ++i)
             if (p_.clamped[i]) p_.velocity[i].setZero();
         laggedVelocity_.assign(p_.velocity.begin(), p_.velocity.end());
+        syncLattice();
         if (!referencePairs()) grid_.build(p_.position, listRadius());
         computeAcceleration(!referencePairs()); // on one thread, once
         ratesValid_ = true;
@@ -568,6 +599,7 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
     // shared by the region's threads: the largest squared displacement from where the lists were
     // built of the mid-step and of the end-of-step positions
     Real movedMid2 = 0.0, movedEnd2 = 0.0;
+    const bool lattice = usesPlateLattice();
     // One parallel region per step. Its loops are all schedule(static) over the n particles,
     // so a thread gets the same particles in each; where a loop reads only what its own
     // particles' earlier loops wrote, it follows without a barrier (nowait).
@@ -582,6 +614,10 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
             midPosition_[i] = p_.position[i] + halfDt * p_.velocity[i];
             volume_[i] = p_.mass[i] / p_.density[i];
             laggedVelocity_[i] = p_.velocity[i];
+            if (lattice) {
+                lattice_.setMidPosition(i, midPosition_[i]);
+                lattice_.setVelocity(i, p_.velocity[i]);
+            }
             plain = plain && plainVelocityAndVolume(p_.velocity[i], volume_[i]);
             if (verlet)
                 moved2 = std::max(moved2, (midPosition_[i] - listPosition_[i]).squaredNorm());
@@ -610,7 +646,12 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
         // Without XSPH (ε̄ = 0) the XSPH sum only multiplies 0; it is skipped when that cannot
         // show: in a plain state the sum is finite, so 0 × sum = ±0, and v + (±0) = v for a
         // velocity component that is not −0.
-        if (params_.xsph > 0.0 || !plainState_) {
+        // On the lattice (no XSPH), the sums Ḟ and F, then L = Ḟ F⁻¹ in the update; a state
+        // that is not plain takes the pair lists' path, as it would without the lattice.
+        const bool latticeRates = lattice && plainState_;
+        if (latticeRates) {
+            lattice_.rates(gradient_, midDeformation_);
+        } else if (params_.xsph > 0.0 || !plainState_) {
 #pragma omp for schedule(static) nowait
             for (std::size_t i = 0; i < n; ++i)
                 driftRates<true>(i);
@@ -623,7 +664,8 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
         moved2 = 0.0;
 #pragma omp for schedule(static) nowait
         for (std::size_t i = 0; i < n; ++i) {
-            advanceParticle(i, dt);
+            advanceParticle(i, dt, latticeRates);
+            if (lattice) lattice_.setPosition(i, p_.position[i]);
             if (first == n && !particleOk(i)) first = i;
             if (verlet)
                 moved2 = std::max(moved2, (p_.position[i] - listPosition_[i]).squaredNorm());

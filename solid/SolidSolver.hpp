@@ -14,6 +14,7 @@
 #include "solid/ArtificialStress.hpp"
 #include "solid/ElasticMaterial.hpp"
 #include "solid/HookeJaumann.hpp"
+#include "solid/PlateLattice.hpp"
 #include "solid/SaintVenantKirchhoff.hpp"
 #include "solid/SfdiGradient.hpp"
 #include "solid/SolidParameters.hpp"
@@ -106,6 +107,16 @@ class SolidSolver {
     /// Threads the last step ran on.
     int lastTeamSize() const { return lastTeam_; }
 
+    /// With the reference pairs, the total-Lagrangian form, no artificial stress, hourglass
+    /// control or XSPH, and a solid made of plate rectangles that do not touch, the pair sums
+    /// run on the plates' lattice (PlateLattice: the same terms in another order, round-off
+    /// apart); `on = false` keeps the pair-list sums (to compare the two).
+    void setPlateLattice(bool on) { latticeAllowed_ = on; }
+    /// Whether the next step's pair sums run on the lattice.
+    bool usesPlateLattice() const {
+        return latticeAllowed_ && lattice_.active() && !(params_.xsph > 0.0);
+    }
+
     /// Simulated time (sum of the steps taken) and step count.
     Real time() const { return time_; }
     long long steps() const { return steps_; }
@@ -180,13 +191,17 @@ class SolidSolver {
         const Real mu = h * vr / (r2 + 0.01 * h * h);
         return (-params_.alpha * c_ * mu + params_.beta * mu * mu) / rhoBar;
     }
+    /// The lattice's fields that steps do not write (positions, v^{n+½}, masses, V⁰) from the
+    /// particles, before a first evaluation.
+    void syncLattice();
     /// The momentum-equation acceleration of particle i without gravity and F/m.
     template <MomentumForm Form, bool Artificial> Vec internalAcceleration(std::size_t i) const;
     void kickParticle(std::size_t i, Real halfDt, std::span<const Vec> externalForce);
     /// Velocity gradient, continuity sum and XSPH velocity of particle i at the mid-step state.
     template <bool Xsph> void driftRates(std::size_t i);
-    /// Stress, density and position update of particle i from its drift rates.
-    void advanceParticle(std::size_t i, Real dt);
+    /// Stress, density and position update of particle i from its drift rates (with
+    /// `latticeRates`, L = Ḟ F⁻¹ from the lattice's sums first).
+    void advanceParticle(std::size_t i, Real dt, bool latticeRates = false);
     /// Every velocity component finite, below 1e100 in magnitude and not −0, and the volume
     /// below 1e100: the drift may then skip the XSPH sum when ε̄ = 0 (see step()).
     static bool plainVelocityAndVolume(const Vec& v, Real volume);
@@ -260,6 +275,10 @@ class SolidSolver {
     /// viscous term −Π_ij ∇_i W_ij of the pair (zero when it does not approach).
     Field<Index> refMirror_;
     Field<Vec> viscousTerm_;
+    /// usesPlateLattice(): the pair sums by lattice slot, and F at the mid-step positions.
+    PlateLattice lattice_;
+    bool latticeAllowed_ = true;
+    Field<Mat> midDeformation_;
     /// F_i at positions x from the reference weights.
     Mat deformationGradient(std::size_t i, std::span<const Vec> x) const;
     Vec referenceWeightVector(std::size_t i, Index j) const; ///< g⁰_ij
