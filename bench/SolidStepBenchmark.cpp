@@ -15,7 +15,8 @@
 /// (list_builds_per_step: how often they were rebuilt); solidGateStepReference the default
 /// against SolidPairs::Reference (the viscosity over the reference pairs, no list);
 /// solidFloeStep the floe_flexure plate (1600 particles, 4 layers, h_s = dx_s) as that case
-/// runs it, on 1 and 2 threads. Run:
+/// runs it, on 1 and 2 threads. `lattice`: the reference pairs' sums over the pair lists (0) or
+/// on the plate's lattice (1, the default; SolidSolver::setPlateLattice). Run:
 ///   build/release/bench/bench_solid_step --benchmark_filter=solidGateStep
 ///     --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 
@@ -94,6 +95,7 @@ void gateStep(benchmark::State& state, SolidSolver::ThreadPolicy policy) {
     parameters.pairs = state.range(3) != 0 ? SolidPairs::Reference : SolidPairs::Current;
     SolidSolver solver(std::move(particles), material, dx, parameters);
     solver.setThreadPolicy(policy);
+    solver.setPlateLattice(state.range(4) != 0);
     const Real dt = solver.stableTimeStep();
     for (int k = 0; k < 20; ++k)
         solver.step(dt, load);
@@ -109,6 +111,7 @@ void gateStep(benchmark::State& state, SolidSolver::ThreadPolicy policy) {
     state.counters["particles"] = np;
     state.counters["threads"] = static_cast<double>(state.range(1));
     state.counters["team_steps"] = static_cast<double>(teamSteps) / static_cast<double>(steps);
+    state.counters["lattice"] = solver.usesPlateLattice() ? 1.0 : 0.0;
     state.counters["list_builds_per_step"] =
         static_cast<double>(solver.listBuilds() - buildsBefore) / static_cast<double>(steps);
     omp_set_num_threads(threadsBefore); // the other benchmarks take theirs from OMP_NUM_THREADS
@@ -140,6 +143,7 @@ void solidFloeStep(benchmark::State& state) {
     parameters.pairs = SolidPairs::Reference;
     SolidSolver solver(std::move(particles), material, dx, parameters);
     solver.setThreadPolicy(SolidSolver::ThreadPolicy::Team);
+    solver.setPlateLattice(state.range(1) != 0);
     const Real dt = solver.stableTimeStep();
     for (int k = 0; k < 20; ++k)
         solver.step(dt, load);
@@ -152,6 +156,7 @@ void solidFloeStep(benchmark::State& state) {
     state.SetItemsProcessed(static_cast<long>(np) * steps);
     state.counters["particles"] = np;
     state.counters["threads"] = static_cast<double>(state.range(0));
+    state.counters["lattice"] = solver.usesPlateLattice() ? 1.0 : 0.0;
     omp_set_num_threads(threadsBefore);
 }
 
@@ -167,16 +172,16 @@ void solidGateStepAdaptive(benchmark::State& state) {
 } // namespace
 
 BENCHMARK(solidGateStepAdaptive)
-    ->ArgsProduct({{8, 11}, {2}, {0}, {0}})
-    ->ArgNames({"layers", "threads", "skin_percent", "reference_pairs"})
+    ->ArgsProduct({{8, 11}, {2}, {0}, {0}, {1}})
+    ->ArgNames({"layers", "threads", "skin_percent", "reference_pairs", "lattice"})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
 BENCHMARK(solidGateStep)
-    ->ArgsProduct({{3, 8, 11}, {1, 2}, {0}, {0}})
-    ->ArgNames({"layers", "threads", "skin_percent", "reference_pairs"})
+    ->ArgsProduct({{3, 8, 11}, {1, 2}, {0}, {0}, {1}})
+    ->ArgNames({"layers", "threads", "skin_percent", "reference_pairs", "lattice"})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0)
     ->MeasureProcessCPUTime() // the CPU column: both threads' CPU time, which load inflates less
@@ -186,26 +191,27 @@ BENCHMARK(solidGateStep)
 // rebuild at every step (skin 0).
 BENCHMARK(solidGateStep)
     ->Name("solidGateStepSkin")
-    ->ArgsProduct({{8}, {1, 2}, {0, 2, 5, 10}, {0}})
-    ->ArgNames({"layers", "threads", "skin_percent", "reference_pairs"})
+    ->ArgsProduct({{8}, {1, 2}, {0, 2, 5, 10}, {0}, {1}})
+    ->ArgNames({"layers", "threads", "skin_percent", "reference_pairs", "lattice"})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
-// The current-configuration lists (rebuilt every step) against the reference pairs.
+// The current-configuration lists (rebuilt every step) against the reference pairs, these
+// summed over the pair lists (lattice:0) and on the plate's lattice (lattice:1, the default).
 BENCHMARK(solidGateStep)
     ->Name("solidGateStepReference")
-    ->ArgsProduct({{8}, {1, 2}, {0}, {0, 1}})
-    ->ArgNames({"layers", "threads", "skin_percent", "reference_pairs"})
+    ->ArgsProduct({{8}, {1, 2}, {0}, {0, 1}, {0, 1}})
+    ->ArgNames({"layers", "threads", "skin_percent", "reference_pairs", "lattice"})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
 BENCHMARK(solidFloeStep)
-    ->ArgsProduct({{1, 2}})
-    ->ArgNames({"threads"})
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"threads", "lattice"})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0)
     ->MeasureProcessCPUTime()
