@@ -1,7 +1,5 @@
 #include "solid/PlateLattice.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -115,16 +113,15 @@ bool PlateLattice::build(std::span<const Vec> X, const NeighbourList& pairs,
     return true;
 }
 
-std::pair<std::ptrdiff_t, std::ptrdiff_t> PlateLattice::myShare(const Block& b) {
-    // Contiguous shares by thread, of the block alone: the kernels end with a barrier, so no
-    // later loop depends on which thread computed which particle.
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    const auto nt = static_cast<std::size_t>(omp_get_num_threads());
-    return {static_cast<std::ptrdiff_t>(b.first + b.count * t / nt),
-            static_cast<std::ptrdiff_t>(b.first + b.count * (t + 1) / nt)};
+std::pair<std::ptrdiff_t, std::ptrdiff_t> PlateLattice::part(const Block& b, std::size_t begin,
+                                                            std::size_t end) {
+    const std::size_t lo = std::max(b.first, begin);
+    const std::size_t hi = std::max(lo, std::min(b.first + b.count, end));
+    return {static_cast<std::ptrdiff_t>(lo), static_cast<std::ptrdiff_t>(hi)};
 }
 
-template <std::size_t FixedS> void PlateLattice::deformationOf(std::span<Mat> F) const {
+template <std::size_t FixedS>
+void PlateLattice::deformationOf(std::span<Mat> F, std::size_t begin, std::size_t end) const {
     const std::size_t S = FixedS > 0 ? FixedS : slotCount(), n = n_;
     const Real* __restrict x = cx_.data() + pad_;
     const Real* __restrict y = cy_.data() + pad_;
@@ -133,9 +130,9 @@ template <std::size_t FixedS> void PlateLattice::deformationOf(std::span<Mat> F)
     Mat* __restrict out = F.data();
     for (const Block& blk : blocks_) {
         const std::ptrdiff_t* offset = blk.offset.data();
-        const auto [begin, end] = myShare(blk);
+        const auto [first, last] = part(blk, begin, end);
 #pragma omp simd
-        for (std::ptrdiff_t i = begin; i < end; ++i) {
+        for (std::ptrdiff_t i = first; i < last; ++i) {
             Real f00 = 0.0, f01 = 0.0, f10 = 0.0, f11 = 0.0;
             const Real xi = x[i], yi = y[i];
 #pragma GCC unroll 24
@@ -156,11 +153,11 @@ template <std::size_t FixedS> void PlateLattice::deformationOf(std::span<Mat> F)
             Fi(1, 1) = f11;
         }
     }
-#pragma omp barrier
 }
 
 template <std::size_t FixedS>
-void PlateLattice::ratesOf(std::span<Mat> Fdot, std::span<Mat> F) const {
+void PlateLattice::ratesOf(std::span<Mat> Fdot, std::span<Mat> F, std::size_t begin,
+                           std::size_t end) const {
     const std::size_t S = FixedS > 0 ? FixedS : slotCount(), n = n_;
     const Real* __restrict x = mx_.data() + pad_;
     const Real* __restrict y = my_.data() + pad_;
@@ -172,9 +169,9 @@ void PlateLattice::ratesOf(std::span<Mat> Fdot, std::span<Mat> F) const {
     Mat* __restrict outD = Fdot.data();
     for (const Block& blk : blocks_) {
         const std::ptrdiff_t* offset = blk.offset.data();
-        const auto [begin, end] = myShare(blk);
+        const auto [first, last] = part(blk, begin, end);
 #pragma omp simd
-        for (std::ptrdiff_t i = begin; i < end; ++i) {
+        for (std::ptrdiff_t i = first; i < last; ++i) {
             Real f00 = 0.0, f01 = 0.0, f10 = 0.0, f11 = 0.0;
             Real d00 = 0.0, d01 = 0.0, d10 = 0.0, d11 = 0.0;
             const Real xi = x[i], yi = y[i], ui = u[i], wi = w[i];
@@ -205,12 +202,12 @@ void PlateLattice::ratesOf(std::span<Mat> Fdot, std::span<Mat> F) const {
             Di(1, 1) = d11;
         }
     }
-#pragma omp barrier
 }
 
 template <std::size_t FixedS>
 void PlateLattice::momentumOf(const WendlandC2& kernel, const LatticeViscosity& viscosity,
-                              std::span<Vec> acceleration) const {
+                              std::span<Vec> acceleration, std::size_t begin,
+                              std::size_t end) const {
     const std::size_t S = FixedS > 0 ? FixedS : slotCount(), n = n_;
     const Real* __restrict x = cx_.data() + pad_;
     const Real* __restrict y = cy_.data() + pad_;
@@ -233,9 +230,9 @@ void PlateLattice::momentumOf(const WendlandC2& kernel, const LatticeViscosity& 
     const Real alphaC = viscosity.alpha * viscosity.soundSpeed, beta = viscosity.beta;
     for (const Block& blk : blocks_) {
         const std::ptrdiff_t* offset = blk.offset.data();
-        const auto [begin, end] = myShare(blk);
+        const auto [first, last] = part(blk, begin, end);
 #pragma omp simd
-        for (std::ptrdiff_t i = begin; i < end; ++i) {
+        for (std::ptrdiff_t i = first; i < last; ++i) {
             const Real xi = x[i], yi = y[i], ui = u[i], wi = w[i], rhoi = rho[i], Vi = V0[i];
             const Real q00 = P00[i], q01 = P01[i], q10 = P10[i], q11 = P11[i];
             Real ax = 0.0, ay = 0.0, fx = 0.0, fy = 0.0;
@@ -265,39 +262,40 @@ void PlateLattice::momentumOf(const WendlandC2& kernel, const LatticeViscosity& 
             ai[1] = ay + fy / m[i];
         }
     }
-#pragma omp barrier
 }
 
 // The slot counts compiled with a constant count (kFixedSlots), others with a count read at run
 // time (not vectorised by GCC 12: an inner loop of unknown length).
-void PlateLattice::deformation(std::span<Mat> F) const {
+void PlateLattice::deformation(std::span<Mat> F, std::size_t begin, std::size_t end) const {
     switch (slotCount()) {
-    case 8: return deformationOf<8>(F);
-    case 12: return deformationOf<12>(F);
-    case 20: return deformationOf<20>(F);
-    case 24: return deformationOf<24>(F);
-    default: return deformationOf<0>(F);
+    case 8: return deformationOf<8>(F, begin, end);
+    case 12: return deformationOf<12>(F, begin, end);
+    case 20: return deformationOf<20>(F, begin, end);
+    case 24: return deformationOf<24>(F, begin, end);
+    default: return deformationOf<0>(F, begin, end);
     }
 }
 
-void PlateLattice::rates(std::span<Mat> Fdot, std::span<Mat> F) const {
+void PlateLattice::rates(std::span<Mat> Fdot, std::span<Mat> F, std::size_t begin,
+                         std::size_t end) const {
     switch (slotCount()) {
-    case 8: return ratesOf<8>(Fdot, F);
-    case 12: return ratesOf<12>(Fdot, F);
-    case 20: return ratesOf<20>(Fdot, F);
-    case 24: return ratesOf<24>(Fdot, F);
-    default: return ratesOf<0>(Fdot, F);
+    case 8: return ratesOf<8>(Fdot, F, begin, end);
+    case 12: return ratesOf<12>(Fdot, F, begin, end);
+    case 20: return ratesOf<20>(Fdot, F, begin, end);
+    case 24: return ratesOf<24>(Fdot, F, begin, end);
+    default: return ratesOf<0>(Fdot, F, begin, end);
     }
 }
 
 void PlateLattice::momentum(const WendlandC2& kernel, const LatticeViscosity& viscosity,
-                            std::span<Vec> acceleration) const {
+                            std::span<Vec> acceleration, std::size_t begin,
+                            std::size_t end) const {
     switch (slotCount()) {
-    case 8: return momentumOf<8>(kernel, viscosity, acceleration);
-    case 12: return momentumOf<12>(kernel, viscosity, acceleration);
-    case 20: return momentumOf<20>(kernel, viscosity, acceleration);
-    case 24: return momentumOf<24>(kernel, viscosity, acceleration);
-    default: return momentumOf<0>(kernel, viscosity, acceleration);
+    case 8: return momentumOf<8>(kernel, viscosity, acceleration, begin, end);
+    case 12: return momentumOf<12>(kernel, viscosity, acceleration, begin, end);
+    case 20: return momentumOf<20>(kernel, viscosity, acceleration, begin, end);
+    case 24: return momentumOf<24>(kernel, viscosity, acceleration, begin, end);
+    default: return momentumOf<0>(kernel, viscosity, acceleration, begin, end);
     }
 }
 

@@ -75,32 +75,38 @@ class PlateLattice {
         vol0_[pad_ + i] = volume0;
     }
 
-    // Pair sums, work-shared over the particles (call from every thread of a parallel region,
-    // or from one thread outside any); each ends with a barrier.
+    // Pair sums for the particles [begin, end) — in a parallel region, the calling thread's
+    // share, the particles its `omp for schedule(static)` loops over all n get, so that such a
+    // loop after the sum reads what the sum wrote for its particles without a barrier. No
+    // barrier at the end: a loop that reads other particles' results must wait for them.
     /// F_i = Σ_j (x_j − x_i) ⊗ g⁰_ij at the positions of setPosition.
-    void deformation(std::span<Mat> F) const;
+    void deformation(std::span<Mat> F, std::size_t begin, std::size_t end) const;
     /// Ḟ_i = Σ_j (v_j − v_i) ⊗ g⁰_ij and F_i at the mid-step positions (setMidPosition).
-    void rates(std::span<Mat> Fdot, std::span<Mat> F) const;
+    void rates(std::span<Mat> Fdot, std::span<Mat> F, std::size_t begin, std::size_t end) const;
     /// The total-Lagrangian momentum with the viscosity of every approaching pair (the terms of
     /// SolidSolver::internalAcceleration with the reference pairs and no artificial stress):
     ///   a_i = Σ_j m_j (−Π_ij ∇_i W_ij) + (1/m_i) Σ_j (V⁰_i P_i g⁰_ij − V⁰_j P_j g⁰_ji).
     void momentum(const WendlandC2& kernel, const LatticeViscosity& viscosity,
-                  std::span<Vec> acceleration) const;
+                  std::span<Vec> acceleration, std::size_t begin, std::size_t end) const;
 
   private:
     /// Slot counts with kernels compiled for that count (the others run unvectorised).
     static constexpr std::size_t kFixedSlots[] = {8, 12, 20, 24};
-    template <std::size_t FixedS> void deformationOf(std::span<Mat> F) const;
-    template <std::size_t FixedS> void ratesOf(std::span<Mat> Fdot, std::span<Mat> F) const;
+    template <std::size_t FixedS>
+    void deformationOf(std::span<Mat> F, std::size_t begin, std::size_t end) const;
+    template <std::size_t FixedS>
+    void ratesOf(std::span<Mat> Fdot, std::span<Mat> F, std::size_t begin,
+                 std::size_t end) const;
     template <std::size_t FixedS>
     void momentumOf(const WendlandC2& kernel, const LatticeViscosity& viscosity,
-                    std::span<Vec> acceleration) const;
+                    std::span<Vec> acceleration, std::size_t begin, std::size_t end) const;
     struct Block {
         std::size_t first = 0, count = 0;
         std::vector<std::ptrdiff_t> offset; ///< index offset of each slot, a + b nx
     };
-    /// This thread's part [begin, end) of a block's particles.
-    static std::pair<std::ptrdiff_t, std::ptrdiff_t> myShare(const Block& b);
+    /// The particles of block b within [begin, end) (an empty range when none).
+    static std::pair<std::ptrdiff_t, std::ptrdiff_t> part(const Block& b, std::size_t begin,
+                                                          std::size_t end);
     std::size_t n_ = 0, pad_ = 0;
     std::vector<int> slotA_, slotB_; ///< lattice offset (a, b) of each slot
     std::vector<Block> blocks_;

@@ -384,20 +384,22 @@ void SolidSolver::foldLargest(Real& shared, Real mine) {
     shared = std::max(shared, mine);
 }
 
-void SolidSolver::computeAcceleration(bool rebuild) {
+void SolidSolver::computeAcceleration(bool rebuild, std::size_t mineBegin, std::size_t mineEnd) {
     // Updated Lagrangian: neighbours are those of the current configuration, rebuilt every step
     // (or, with a skin, when a particle has moved half of it). Each thread builds the lists of
     // its own particles, which are all it reads until the barrier after the next loop.
     if (rebuild) buildList(p_.position);
     const std::size_t n = p_.size();
     const bool lattice = usesPlateLattice();
-    if (lattice) lattice_.deformation(deformation_);
+    // The lattice's sums write F and a of this thread's particles only, which the loops after
+    // them read: no barrier after either (the prepare loop's is the one the momentum needs).
+    if (lattice) lattice_.deformation(deformation_, mineBegin, mineEnd);
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
         prepareParticle(i);
     if (lattice) {
         lattice_.momentum(kernel_, LatticeViscosity{params_.alpha, params_.beta, c_},
-                          accInternal_);
+                          accInternal_, mineBegin, mineEnd);
         return;
     }
     if (viscousByPairs()) viscousPairPass();
@@ -583,7 +585,7 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
         laggedVelocity_.assign(p_.velocity.begin(), p_.velocity.end());
         syncLattice();
         if (!referencePairs()) grid_.build(p_.position, listRadius());
-        computeAcceleration(!referencePairs()); // on one thread, once
+        computeAcceleration(!referencePairs(), 0, n); // on one thread, once
         ratesValid_ = true;
     }
     const Real halfDt = 0.5 * dt;
@@ -605,11 +607,16 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
     // particles' earlier loops wrote, it follows without a barrier (nowait).
 #pragma omp parallel num_threads(team)
     {
-        // 1. Kick; the mid-step positions and the volumes the drift reads.
+        // 1. Kick; the mid-step positions and the volumes the drift reads. The loop also notes
+        // this thread's particles, [mineBegin, mineEnd): schedule(static) without a chunk size
+        // gives a thread one contiguous chunk, the same in every such loop over n.
         bool plain = true;
         Real moved2 = 0.0;
+        std::size_t mineBegin = n, mineEnd = 0;
 #pragma omp for schedule(static) nowait
         for (std::size_t i = 0; i < n; ++i) {
+            if (mineBegin == n) mineBegin = i;
+            mineEnd = i + 1;
             kickParticle(i, halfDt, externalForce);
             midPosition_[i] = p_.position[i] + halfDt * p_.velocity[i];
             volume_[i] = p_.mass[i] / p_.density[i];
@@ -650,7 +657,7 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
         // that is not plain takes the pair lists' path, as it would without the lattice.
         const bool latticeRates = lattice && plainState_;
         if (latticeRates) {
-            lattice_.rates(gradient_, midDeformation_);
+            lattice_.rates(gradient_, midDeformation_, mineBegin, mineEnd);
         } else if (params_.xsph > 0.0 || !plainState_) {
 #pragma omp for schedule(static) nowait
             for (std::size_t i = 0; i < n; ++i)
@@ -699,7 +706,7 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
             // 3. Rebuild (with a skin, when needed) and a^{n+1} (which reads laggedVelocity_,
             // so that the kick may change the velocities while other threads still sum),
             // 4. kick, check.
-            computeAcceleration(rebuild);
+            computeAcceleration(rebuild, mineBegin, mineEnd);
             first = n;
 #pragma omp for schedule(static) nowait
             for (std::size_t i = 0; i < n; ++i) {

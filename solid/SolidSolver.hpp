@@ -157,8 +157,9 @@ class SolidSolver {
     /// With `rebuild`, the neighbour list at the current positions (grid_ built on them by the
     /// caller: the grid throws for a runaway particle, which must not happen inside a parallel
     /// region); then a^{n+1} into accInternal_. Work-shared: every thread of a parallel region
-    /// calls it, or one thread outside any.
-    void computeAcceleration(bool rebuild);
+    /// calls it, or one thread outside any. [mineBegin, mineEnd): the particles this thread's
+    /// `omp for schedule(static)` loops over all particles get (the lattice's sums take them).
+    void computeAcceleration(bool rebuild, std::size_t mineBegin, std::size_t mineEnd);
     /// The current-configuration list at `x` (grid_ built on x), and, for Verlet lists, where
     /// it was built. Work-shared, ends without a barrier.
     void buildList(std::span<const Vec> x);
