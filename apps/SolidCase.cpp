@@ -264,15 +264,7 @@ void buildBodies(const CaseConfig& c, const std::vector<std::size_t>& group, Sol
             } catch (const InputError& e) {
                 CaseConfig::fail(plates[k], "solid.plate", e.what());
             }
-            // Only the fields the builder sets are copied; the rest start at zero.
-            const std::size_t n0 = all.size();
-            all.resize(n0 + one.size());
-            for (std::size_t i = 0; i < one.size(); ++i) {
-                all.position[n0 + i] = one.position[i];
-                all.initialPosition[n0 + i] = one.initialPosition[i];
-                all.mass[n0 + i] = one.mass[i];
-                all.density[n0 + i] = one.density[i];
-            }
+            all.append(one);
         }
         body.end = all.size();
         s.bodies.push_back(body);

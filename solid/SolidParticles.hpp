@@ -66,6 +66,18 @@ struct SolidParticles {
         });
     }
 
+    /// Append every field of `other` (its particles become size()..size()+other.size()-1).
+    void append(const SolidParticles& other) {
+        visitFields([&other](std::string_view name, auto& field) {
+            other.visitFields([&](std::string_view otherName, const auto& source) {
+                using Mine = std::decay_t<decltype(field)>;
+                using Theirs = std::decay_t<decltype(source)>;
+                if constexpr (std::is_same_v<Mine, Theirs>)
+                    if (name == otherName) field.insert(field.end(), source.begin(), source.end());
+            });
+        });
+    }
+
     /// Reorder every field so that new index k holds old particle order[k]. `order` must be a
     /// permutation of 0..size()-1.
     void permute(std::span<const Index> order) {

@@ -165,9 +165,7 @@ TEST(InterfaceGeometry, SeparateBodiesHaveSeparateLoops) {
     SolidParticles s = PlateBuilder::rectangle(v2(0, 0), v2(0.1, 0.04), dx, 900.0);
     const SolidParticles b = PlateBuilder::rectangle(v2(0.3, 0), v2(0.36, 0.03), dx, 900.0);
     const std::size_t n0 = s.size();
-    s.resize(n0 + b.size());
-    for (std::size_t i = 0; i < b.size(); ++i)
-        s.initialPosition[n0 + i] = s.position[n0 + i] = b.initialPosition[i];
+    s.append(b);
     const SolidBody bodies[] = {{"a", 0, n0}, {"b", n0, s.size()}};
     InterfaceGeometry g(s.initialPosition, dx, bodies);
     ASSERT_EQ(g.bodyLoopStart().size(), 3u);
