@@ -92,14 +92,16 @@ class PlateLattice {
   private:
     /// Slot counts with kernels compiled for that count (the others run unvectorised).
     static constexpr std::size_t kFixedSlots[] = {8, 12, 20, 24};
-    template <std::size_t FixedS>
-    void deformationOf(std::span<Mat> F, std::size_t begin, std::size_t end) const;
-    template <std::size_t FixedS>
-    void ratesOf(std::span<Mat> Fdot, std::span<Mat> F, std::size_t begin,
-                 std::size_t end) const;
+    /// F_i at the end-of-step (`mid` false) or mid-step positions, and with Rates Ḟ_i too.
+    template <std::size_t FixedS, bool Rates>
+    void gradientsOf(bool mid, std::span<Mat> F, std::span<Mat> Fdot, std::size_t begin,
+                     std::size_t end) const;
     template <std::size_t FixedS>
     void momentumOf(const WendlandC2& kernel, const LatticeViscosity& viscosity,
                     std::span<Vec> acceleration, std::size_t begin, std::size_t end) const;
+    /// kernel(std::integral_constant<std::size_t, S>) with this lattice's slot count S when it
+    /// is one of kFixedSlots, else with 0 (the count read at run time).
+    template <class Kernel> void withSlotCount(Kernel&& kernel) const;
     struct Block {
         std::size_t first = 0, count = 0;
         std::vector<std::ptrdiff_t> offset; ///< index offset of each slot, a + b nx

@@ -398,8 +398,8 @@ void SolidSolver::computeAcceleration(bool rebuild, std::size_t mineBegin, std::
     for (std::size_t i = 0; i < n; ++i)
         prepareParticle(i);
     if (lattice) {
-        lattice_.momentum(kernel_, LatticeViscosity{params_.alpha, params_.beta, c_},
-                          accInternal_, mineBegin, mineEnd);
+        lattice_.momentum(kernel_, LatticeViscosity{params_.alpha, params_.beta, c_}, accInternal_,
+                          mineBegin, mineEnd);
         return;
     }
     if (viscousByPairs()) viscousPairPass();

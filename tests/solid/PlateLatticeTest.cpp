@@ -3,10 +3,10 @@
 // the builder's order); the lattice's motion, stress and density are the pair lists' to
 // round-off on the gate plate and on a free floe under load; bit for bit on one and two
 // threads and across a restart; not used with XSPH or hourglass control.
+#include "solid/PlateLattice.hpp"
 #include "GatePlate.hpp"
 #include "SolidBytes.hpp"
 #include "solid/PlateBuilder.hpp"
-#include "solid/PlateLattice.hpp"
 #include "solid/SolidSolver.hpp"
 
 #include <gtest/gtest.h>
@@ -22,14 +22,7 @@ using floe::test::expectBitIdentical;
 namespace {
 
 SolidParticles join(SolidParticles a, const SolidParticles& b) {
-    const std::size_t n = a.size();
-    a.resize(n + b.size());
-    for (std::size_t i = 0; i < b.size(); ++i) {
-        a.position[n + i] = b.position[i];
-        a.initialPosition[n + i] = b.initialPosition[i];
-        a.mass[n + i] = b.mass[i];
-        a.density[n + i] = b.density[i];
-    }
+    a.append(b);
     return a;
 }
 
@@ -88,8 +81,7 @@ Gap gapOf(const SolidParticles& a, const SolidParticles& b) {
     Gap g;
     for (std::size_t i = 0; i < a.size(); ++i) {
         g.position = std::max(g.position, (a.position[i] - b.position[i]).norm());
-        g.displacement =
-            std::max(g.displacement, (a.position[i] - a.initialPosition[i]).norm());
+        g.displacement = std::max(g.displacement, (a.position[i] - a.initialPosition[i]).norm());
         g.stress = std::max(g.stress, (a.stress[i] - b.stress[i]).norm());
         g.stressScale = std::max(g.stressScale, a.stress[i].norm());
         g.density = std::max(g.density, std::abs(a.density[i] - b.density[i]) / a.density[i]);
@@ -124,8 +116,7 @@ TEST(PlateLattice, LaysOutPlatesApartButNotPlatesThatTouch) {
 
 TEST(PlateLattice, BlocksAndSlots) {
     const Real dx = 0.0025;
-    const SolidParticles p =
-        join(plate(0.0, 0.0, 0.1, 0.01, dx), plate(0.2, 0.0, 0.25, 0.005, dx));
+    const SolidParticles p = join(plate(0.0, 0.0, 0.1, 0.01, dx), plate(0.2, 0.0, 0.25, 0.005, dx));
     CellGrid grid;
     const Real support = 2.6 * dx; // h = 1.3 dx
     grid.build(p.position, support);
