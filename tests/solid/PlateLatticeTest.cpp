@@ -43,32 +43,17 @@ SolidSolver solverOf(SolidParticles particles, Real dx, Real kappa = 1.0) {
                        referenceParameters(kappa));
 }
 
-// The gate plate of SolidReferencePairsTest (clamped at the top, swaying, squeezed, gravity
-// and a force on every particle), `steps` steps on `threads` threads.
+// The gate plate swaying and squeezed (GatePlate::swaying, as in SolidReferencePairsTest),
+// `steps` steps under GatePlate::stepUnderLoad on `threads` threads.
 SolidParticles gateRun(bool lattice, int steps, int threads = 1) {
     using floe::test::GatePlate;
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
-    SolidParticles particles = GatePlate::particles();
-    for (std::size_t i = 0; i < particles.size(); ++i) {
-        if (particles.clamped[i]) continue;
-        particles.velocity[i][0] = 0.5 * (1.0 - particles.position[i][kUp] / GatePlate::height);
-        particles.velocity[i][kUp] = particles.position[i][kUp] < 0.04 ? 0.5 : -0.5;
-    }
-    SolidParameters p;
-    p.alpha = 0.1;
-    p.gravity[kUp] = -9.81;
-    p.pairs = SolidPairs::Reference;
-    SolidSolver solver(std::move(particles), GatePlate::material(), GatePlate::dx, p);
+    SolidSolver solver = GatePlate::swaying(SolidPairs::Reference, 0.5, 0.5);
     solver.setThreadPolicy(SolidSolver::ThreadPolicy::Team);
     solver.setPlateLattice(lattice);
     EXPECT_EQ(solver.usesPlateLattice(), lattice);
-    Field<Vec> force(solver.particles().size(), Vec::Zero());
-    for (std::size_t i = 0; i < force.size(); ++i)
-        force[i][0] = 1.0e-3 * static_cast<Real>(i % 7);
-    const Real dt = solver.stableTimeStep();
-    for (int k = 0; k < steps; ++k)
-        solver.step(dt, force);
+    GatePlate::stepUnderLoad(solver, steps);
     omp_set_num_threads(before);
     return solver.particles();
 }

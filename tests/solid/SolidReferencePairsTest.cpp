@@ -22,25 +22,9 @@ using floe::test::expectBitIdentical;
 namespace {
 
 // The elastic gate's plate (8 particles through the thickness, 1088 particles: enough for a
-// team), clamped at the top, swaying at up to `sway` m/s at the bottom, its halves below and
-// above y = 40 mm squeezed together at `squeeze` m/s each, with gravity and a force on every
-// particle. On the lattice: the reference configuration is the initial one either way.
-SolidSolver gatePlate(SolidPairs pairs, Real sway, Real squeeze, Real alpha = 0.1) {
-    using floe::test::GatePlate;
-    const Real height = GatePlate::height, dx = GatePlate::dx;
-    const ElasticMaterial material = GatePlate::material();
-    SolidParticles particles = GatePlate::particles();
-    for (std::size_t i = 0; i < particles.size(); ++i) {
-        if (particles.clamped[i]) continue;
-        particles.velocity[i][0] = sway * (1.0 - particles.position[i][kUp] / height);
-        particles.velocity[i][kUp] = particles.position[i][kUp] < 0.04 ? squeeze : -squeeze;
-    }
-    SolidParameters p;
-    p.alpha = alpha;
-    p.gravity[kUp] = -9.81;
-    p.pairs = pairs;
-    return SolidSolver(std::move(particles), material, dx, p);
-}
+// team), clamped at the top, swaying and squeezed (GatePlate::swaying). On the lattice: the
+// reference configuration is the initial one either way.
+using floe::test::GatePlate;
 
 struct PlateRun {
     SolidParticles start, end;
@@ -51,15 +35,10 @@ PlateRun run(SolidPairs pairs, int steps, int threads = 1, Real sway = 0.5, Real
              SolidSolver::ThreadPolicy policy = SolidSolver::ThreadPolicy::Team, Real alpha = 0.1) {
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
-    SolidSolver solver = gatePlate(pairs, sway, squeeze, alpha);
+    SolidSolver solver = GatePlate::swaying(pairs, sway, squeeze, alpha);
     solver.setThreadPolicy(policy);
     PlateRun r{solver.particles(), {}, 0};
-    Field<Vec> force(solver.particles().size(), Vec::Zero());
-    for (std::size_t i = 0; i < force.size(); ++i)
-        force[i][0] = 1.0e-3 * static_cast<Real>(i % 7);
-    const Real dt = solver.stableTimeStep();
-    for (int k = 0; k < steps; ++k)
-        solver.step(dt, force);
+    GatePlate::stepUnderLoad(solver, steps);
     omp_set_num_threads(before);
     r.end = solver.particles();
     r.listBuilds = solver.listBuilds();
@@ -147,7 +126,7 @@ TEST(SolidReferencePairs, IsBitIdenticalOnOneAndTwoThreads) {
 }
 
 TEST(SolidReferencePairs, RestoreContinuesBitForBit) {
-    SolidSolver a = gatePlate(SolidPairs::Reference, 0.5, 0.5);
+    SolidSolver a = GatePlate::swaying(SolidPairs::Reference, 0.5, 0.5);
     const Field<Vec> force(a.particles().size(), Vec::Zero());
     const Real dt = a.stableTimeStep();
     for (int k = 0; k < 60; ++k)
@@ -155,7 +134,7 @@ TEST(SolidReferencePairs, RestoreContinuesBitForBit) {
     const SolidSolverState mid = a.state();
     for (int k = 0; k < 60; ++k)
         a.step(dt, force);
-    SolidSolver b = gatePlate(SolidPairs::Reference, 0.5, 0.5);
+    SolidSolver b = GatePlate::swaying(SolidPairs::Reference, 0.5, 0.5);
     b.restore(mid);
     for (int k = 0; k < 60; ++k)
         b.step(dt, force);
@@ -181,7 +160,7 @@ TEST(SolidReferencePairs, NeedsTheTotalLagrangianForm) {
 // not flipped.
 TEST(SolidReferencePairs, ViscosityEvaluatedOncePerPairMatchesBothSidesEvaluatingIt) {
     const auto acceleration = [](SolidPairs pairs, Real alpha) {
-        SolidSolver solver = gatePlate(pairs, 2.0, 2.0, alpha);
+        SolidSolver solver = GatePlate::swaying(pairs, 2.0, 2.0, alpha);
         solver.setThreadPolicy(SolidSolver::ThreadPolicy::One);
         solver.step(1e-12, Field<Vec>(solver.particles().size(), Vec::Zero()));
         return solver.particles().acceleration;
