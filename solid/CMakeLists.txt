@@ -1,4 +1,4 @@
-add_library(floesph_solid SfdiGradient.cpp SolidSolver.cpp PlateBuilder.cpp PlateLattice.cpp TeamPairList.cpp
+add_library(floesph_solid SfdiGradient.cpp SolidSolver.cpp SolidSolverLattice.cpp PlateBuilder.cpp PlateLattice.cpp TeamPairList.cpp
   BodyMotion.cpp ExternalLoad.cpp MooringLine.cpp PointLoad.cpp)
 target_link_libraries(floesph_solid PUBLIC floesph_core PRIVATE floesph_warnings)
 # The lattice's momentum loop takes a square root per slot: without errno to set, GCC emits

@@ -65,7 +65,35 @@ class HookeJaumann {
         sigmaZZ += dt * outOfPlaneRate(D);
     }
 
+    /// advance() in 2-D written out in scalars, for loops vectorised across particles
+    /// (SolidSolver's lattice path); s = σ row-major, L row-major. The spin Ω = [[0, w], [−w, 0]]
+    /// with w = ½(L₀₁ − L₁₀) makes the Cayley transform a rotation in closed form,
+    ///   Q = [[a, b], [−b, a]],  a = (1 − c²)/(1 + c²),  b = 2c/(1 + c²),  c = ½ dt w,
+    /// so σ ← Q σ Qᵀ + dt C:ε̇ needs one division and no matrix inverse. The same update as
+    /// advance() to round-off (other operations in another order): the pair-list path keeps
+    /// advance() so that its validated results stay bit for bit.
+    void advance2d(Real& s00, Real& s01, Real& s10, Real& s11, Real& szz, Real l00, Real l01,
+                   Real l10, Real l11, Real dt) const {
+        const Real c = 0.25 * dt * (l01 - l10);
+        const Real c2 = c * c, scale = 1.0 / (1.0 + c2);
+        const Real a = (1.0 - c2) * scale, b = 2.0 * c * scale;
+        // M = Q σ, then Q σ Qᵀ = M Qᵀ.
+        const Real m00 = a * s00 + b * s10, m01 = a * s01 + b * s11;
+        const Real m10 = a * s10 - b * s00, m11 = a * s11 - b * s01;
+        const Real d01 = 0.5 * (l01 + l10), tr = l00 + l11;
+        const Real twoG = 2.0 * G_, volumetric = K_ * tr - twoG * (tr / 3.0);
+        s00 = (m00 * a + m01 * b) + dt * (twoG * l00 + volumetric);
+        s01 = (m01 * a - m00 * b) + dt * (twoG * d01);
+        s10 = (m10 * a + m11 * b) + dt * (twoG * d01);
+        s11 = (m11 * a - m10 * b) + dt * (twoG * l11 + volumetric);
+        szz += dt * (outOfPlaneFactor() * tr);
+    }
+
   private:
+    // σ̇_zz = factor × tr ε̇ (plane strain: K − ⅔G; plane stress and 3-D: 0).
+    Real outOfPlaneFactor() const {
+        return (kDim == 2 && plane_ == PlaneState::Strain) ? K_ - 2.0 * G_ / 3.0 : 0.0;
+    }
     // C:ε̇ = 2G ε̇' + K tr(ε̇) I (in-plane components).
     Mat elasticRate(const Mat& D) const {
         const Real tr = D.trace();

@@ -114,68 +114,6 @@ bool PlateLattice::build(std::span<const Vec> X, const NeighbourList& pairs,
     return true;
 }
 
-std::pair<std::ptrdiff_t, std::ptrdiff_t> PlateLattice::part(const Block& b, std::size_t begin,
-                                                             std::size_t end) {
-    const std::size_t lo = std::max(b.first, begin);
-    const std::size_t hi = std::max(lo, std::min(b.first + b.count, end));
-    return {static_cast<std::ptrdiff_t>(lo), static_cast<std::ptrdiff_t>(hi)};
-}
-
-template <std::size_t FixedS, bool Rates>
-void PlateLattice::gradientsOf(bool mid, std::span<Mat> F, std::span<Mat> Fdot, std::size_t begin,
-                               std::size_t end) const {
-    const std::size_t S = FixedS > 0 ? FixedS : slotCount(), n = n_;
-    const Real* __restrict x = (mid ? mx_ : cx_).data() + pad_;
-    const Real* __restrict y = (mid ? my_ : cy_).data() + pad_;
-    const Real* __restrict u = vx_.data() + pad_;
-    const Real* __restrict w = vy_.data() + pad_;
-    const Real* __restrict gx = gx_.data();
-    const Real* __restrict gy = gy_.data();
-    Mat* __restrict outF = F.data();
-    Mat* __restrict outD = Fdot.data();
-    for (const Block& blk : blocks_) {
-        const std::ptrdiff_t* offset = blk.offset.data();
-        const auto [first, last] = part(blk, begin, end);
-#pragma omp simd
-        for (std::ptrdiff_t i = first; i < last; ++i) {
-            Real f00 = 0.0, f01 = 0.0, f10 = 0.0, f11 = 0.0;
-            Real d00 = 0.0, d01 = 0.0, d10 = 0.0, d11 = 0.0;
-            const Real xi = x[i], yi = y[i];
-            const Real ui = Rates ? u[i] : 0.0, wi = Rates ? w[i] : 0.0;
-#pragma GCC unroll 24
-            for (std::size_t s = 0; s < S; ++s) {
-                const std::ptrdiff_t j = i + offset[s];
-                const std::size_t e = s * n + static_cast<std::size_t>(i);
-                const Real a = gx[e], b = gy[e];
-                const Real ex = x[j] - xi, ey = y[j] - yi;
-                f00 += ex * a;
-                f01 += ex * b;
-                f10 += ey * a;
-                f11 += ey * b;
-                if constexpr (Rates) {
-                    const Real eu = u[j] - ui, ew = w[j] - wi;
-                    d00 += eu * a;
-                    d01 += eu * b;
-                    d10 += ew * a;
-                    d11 += ew * b;
-                }
-            }
-            Mat& Fi = outF[i];
-            Fi(0, 0) = f00;
-            Fi(0, 1) = f01;
-            Fi(1, 0) = f10;
-            Fi(1, 1) = f11;
-            if constexpr (Rates) {
-                Mat& Di = outD[i];
-                Di(0, 0) = d00;
-                Di(0, 1) = d01;
-                Di(1, 0) = d10;
-                Di(1, 1) = d11;
-            }
-        }
-    }
-}
-
 template <std::size_t FixedS>
 void PlateLattice::momentumOf(const WendlandC2& kernel, const LatticeViscosity& viscosity,
                               std::span<Vec> acceleration, std::size_t begin,
@@ -236,31 +174,33 @@ void PlateLattice::momentumOf(const WendlandC2& kernel, const LatticeViscosity& 
     }
 }
 
-// The slot counts compiled with a constant count (kFixedSlots), others with a count read at run
-// time (not vectorised by GCC 12: an inner loop of unknown length).
-template <class Kernel> void PlateLattice::withSlotCount(Kernel&& kernel) const {
-    switch (slotCount()) {
-    case 8:
-        return kernel(std::integral_constant<std::size_t, 8>{});
-    case 12:
-        return kernel(std::integral_constant<std::size_t, 12>{});
-    case 20:
-        return kernel(std::integral_constant<std::size_t, 20>{});
-    case 24:
-        return kernel(std::integral_constant<std::size_t, 24>{});
-    default:
-        return kernel(std::integral_constant<std::size_t, 0>{});
-    }
-}
-
 void PlateLattice::deformation(std::span<Mat> F, std::size_t begin, std::size_t end) const {
-    withSlotCount([&](auto S) { gradientsOf<decltype(S)::value, false>(false, F, F, begin, end); });
+    Mat* __restrict out = F.data();
+    forEachGradient<false>(false, begin, end, [out](std::size_t i, const LatticeGradients& g) {
+        Mat& Fi = out[i];
+        Fi(0, 0) = g.f00;
+        Fi(0, 1) = g.f01;
+        Fi(1, 0) = g.f10;
+        Fi(1, 1) = g.f11;
+    });
 }
 
 void PlateLattice::rates(std::span<Mat> Fdot, std::span<Mat> F, std::size_t begin,
                          std::size_t end) const {
-    withSlotCount(
-        [&](auto S) { gradientsOf<decltype(S)::value, true>(true, F, Fdot, begin, end); });
+    Mat* __restrict outF = F.data();
+    Mat* __restrict outD = Fdot.data();
+    forEachGradient<true>(true, begin, end, [outF, outD](std::size_t i, const LatticeGradients& g) {
+        Mat& Fi = outF[i];
+        Fi(0, 0) = g.f00;
+        Fi(0, 1) = g.f01;
+        Fi(1, 0) = g.f10;
+        Fi(1, 1) = g.f11;
+        Mat& Di = outD[i];
+        Di(0, 0) = g.d00;
+        Di(0, 1) = g.d01;
+        Di(1, 0) = g.d10;
+        Di(1, 1) = g.d11;
+    });
 }
 
 void PlateLattice::momentum(const WendlandC2& kernel, const LatticeViscosity& viscosity,

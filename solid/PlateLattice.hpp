@@ -21,8 +21,10 @@
 #include "core/NeighbourList.hpp"
 #include "core/Types.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -31,6 +33,12 @@ namespace floe {
 /// Monaghan (1992) viscosity constants of the solid (SolidSolver::viscousPi).
 struct LatticeViscosity {
     Real alpha = 0.0, beta = 0.0, soundSpeed = 0.0;
+};
+
+/// F_i and Ḟ_i of one particle as the lattice's sums give them (row-major entries).
+struct LatticeGradients {
+    Real f00, f01, f10, f11; ///< F_i
+    Real d00, d01, d10, d11; ///< Ḟ_i (zero for a sum of F alone)
 };
 
 class PlateLattice {
@@ -69,6 +77,16 @@ class PlateLattice {
         p10_[pad_ + i] = P(1, 0);
         p11_[pad_ + i] = P(1, 1);
     }
+    void setPosition(std::size_t i, Real x, Real y) {
+        cx_[pad_ + i] = x;
+        cy_[pad_ + i] = y;
+    }
+    void setStress(std::size_t i, Real P00, Real P01, Real P10, Real P11) {
+        p00_[pad_ + i] = P00;
+        p01_[pad_ + i] = P01;
+        p10_[pad_ + i] = P10;
+        p11_[pad_ + i] = P11;
+    }
     /// m_i and V⁰_i (fixed by the case; set again when the particles are changed).
     void setMassAndVolume(std::size_t i, Real mass, Real volume0) {
         mass_[pad_ + i] = mass;
@@ -83,6 +101,16 @@ class PlateLattice {
     void deformation(std::span<Mat> F, std::size_t begin, std::size_t end) const;
     /// Ḟ_i = Σ_j (v_j − v_i) ⊗ g⁰_ij and F_i at the mid-step positions (setMidPosition).
     void rates(std::span<Mat> Fdot, std::span<Mat> F, std::size_t begin, std::size_t end) const;
+    /// The same sums handed to `sink` instead of stored: for each particle i of [begin, end),
+    /// sink(i, F_i, Ḟ_i) with the matrices as LatticeGradients (Ḟ zero without Rates; F at the
+    /// mid-step positions when `mid`). The sink runs inside the vectorised loop over particles,
+    /// so what the particle does next (SolidSolver's stress update) costs no stores and loads
+    /// of F and Ḟ; it must write particle i's own fields only.
+    template <bool Rates, class Sink>
+    void forEachGradient(bool mid, std::size_t begin, std::size_t end, Sink&& sink) const {
+        withSlotCount(
+            [&](auto fixed) { gradientsOf<decltype(fixed)::value, Rates>(mid, begin, end, sink); });
+    }
     /// The total-Lagrangian momentum with the viscosity of every approaching pair (the terms of
     /// SolidSolver::internalAcceleration with the reference pairs and no artificial stress):
     ///   a_i = Σ_j m_j (−Π_ij ∇_i W_ij) + (1/m_i) Σ_j (V⁰_i P_i g⁰_ij − V⁰_j P_j g⁰_ji).
@@ -92,23 +120,42 @@ class PlateLattice {
   private:
     /// Slot counts with kernels compiled for that count (the others run unvectorised).
     static constexpr std::size_t kFixedSlots[] = {8, 12, 20, 24};
-    /// F_i at the end-of-step (`mid` false) or mid-step positions, and with Rates Ḟ_i too.
-    template <std::size_t FixedS, bool Rates>
-    void gradientsOf(bool mid, std::span<Mat> F, std::span<Mat> Fdot, std::size_t begin,
-                     std::size_t end) const;
+    /// F_i at the end-of-step (`mid` false) or mid-step positions, and with Rates Ḟ_i too,
+    /// handed to sink (forEachGradient).
+    template <std::size_t FixedS, bool Rates, class Sink>
+    void gradientsOf(bool mid, std::size_t begin, std::size_t end, Sink& sink) const;
     template <std::size_t FixedS>
     void momentumOf(const WendlandC2& kernel, const LatticeViscosity& viscosity,
                     std::span<Vec> acceleration, std::size_t begin, std::size_t end) const;
     /// kernel(std::integral_constant<std::size_t, S>) with this lattice's slot count S when it
     /// is one of kFixedSlots, else with 0 (the count read at run time).
-    template <class Kernel> void withSlotCount(Kernel&& kernel) const;
+    template <class Kernel> void withSlotCount(Kernel&& kernel) const {
+        // The slot counts compiled with a constant count (kFixedSlots), others with a count
+        // read at run time (not vectorised by GCC 12: an inner loop of unknown length).
+        switch (slotCount()) {
+        case 8:
+            return kernel(std::integral_constant<std::size_t, 8>{});
+        case 12:
+            return kernel(std::integral_constant<std::size_t, 12>{});
+        case 20:
+            return kernel(std::integral_constant<std::size_t, 20>{});
+        case 24:
+            return kernel(std::integral_constant<std::size_t, 24>{});
+        default:
+            return kernel(std::integral_constant<std::size_t, 0>{});
+        }
+    }
     struct Block {
         std::size_t first = 0, count = 0;
         std::vector<std::ptrdiff_t> offset; ///< index offset of each slot, a + b nx
     };
     /// The particles of block b within [begin, end) (an empty range when none).
     static std::pair<std::ptrdiff_t, std::ptrdiff_t> part(const Block& b, std::size_t begin,
-                                                          std::size_t end);
+                                                          std::size_t end) {
+        const std::size_t lo = std::max(b.first, begin);
+        const std::size_t hi = std::max(lo, std::min(b.first + b.count, end));
+        return {static_cast<std::ptrdiff_t>(lo), static_cast<std::ptrdiff_t>(hi)};
+    }
     std::size_t n_ = 0, pad_ = 0;
     std::vector<int> slotA_, slotB_; ///< lattice offset (a, b) of each slot
     std::vector<Block> blocks_;
@@ -117,5 +164,47 @@ class PlateLattice {
     // padded fields, at pad_ + i
     std::vector<Real> cx_, cy_, mx_, my_, vx_, vy_, rho_, p00_, p01_, p10_, p11_, mass_, vol0_;
 };
+
+template <std::size_t FixedS, bool Rates, class Sink>
+void PlateLattice::gradientsOf(bool mid, std::size_t begin, std::size_t end, Sink& sink) const {
+    const std::size_t S = FixedS > 0 ? FixedS : slotCount(), n = n_;
+    const Real* __restrict x = (mid ? mx_ : cx_).data() + pad_;
+    const Real* __restrict y = (mid ? my_ : cy_).data() + pad_;
+    const Real* __restrict u = vx_.data() + pad_;
+    const Real* __restrict w = vy_.data() + pad_;
+    const Real* __restrict gx = gx_.data();
+    const Real* __restrict gy = gy_.data();
+    for (const Block& blk : blocks_) {
+        const std::ptrdiff_t* offset = blk.offset.data();
+        const auto [first, last] = part(blk, begin, end);
+#pragma omp simd
+        for (std::ptrdiff_t i = first; i < last; ++i) {
+            Real f00 = 0.0, f01 = 0.0, f10 = 0.0, f11 = 0.0;
+            Real d00 = 0.0, d01 = 0.0, d10 = 0.0, d11 = 0.0;
+            const Real xi = x[i], yi = y[i];
+            const Real ui = Rates ? u[i] : 0.0, wi = Rates ? w[i] : 0.0;
+#pragma GCC unroll 24
+            for (std::size_t s = 0; s < S; ++s) {
+                const std::ptrdiff_t j = i + offset[s];
+                const std::size_t e = s * n + static_cast<std::size_t>(i);
+                const Real a = gx[e], b = gy[e];
+                const Real ex = x[j] - xi, ey = y[j] - yi;
+                f00 += ex * a;
+                f01 += ex * b;
+                f10 += ey * a;
+                f11 += ey * b;
+                if constexpr (Rates) {
+                    const Real eu = u[j] - ui, ew = w[j] - wi;
+                    d00 += eu * a;
+                    d01 += eu * b;
+                    d10 += ew * a;
+                    d11 += ew * b;
+                }
+            }
+            sink(static_cast<std::size_t>(i),
+                 LatticeGradients{f00, f01, f10, f11, d00, d01, d10, d11});
+        }
+    }
+}
 
 } // namespace floe

@@ -130,15 +130,6 @@ SolidSolver::SolidSolver(SolidParticles particles, const ElasticMaterial& materi
     }
 }
 
-void SolidSolver::syncLattice() {
-    if (!lattice_.active()) return;
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-        lattice_.setPosition(i, p_.position[i]);
-        lattice_.setVelocity(i, laggedVelocity_[i]);
-        lattice_.setMassAndVolume(i, p_.mass[i], refVolume_[i]);
-    }
-}
-
 Vec SolidSolver::referenceWeightVector(std::size_t i, Index j) const {
     // g⁰_ij = w(|X_ji|) M⁰_i⁻¹ X_ji with the SFDI weight w = W/r² (SfdiGradient).
     const Vec Xji = refPosition_[static_cast<std::size_t>(j)] - refPosition_[i];
@@ -393,6 +384,14 @@ void SolidSolver::computeAcceleration(bool rebuild, std::size_t mineBegin, std::
     const bool lattice = usesPlateLattice();
     // The lattice's sums write F and a of this thread's particles only, which the loops after
     // them read: no barrier after either (the prepare loop's is the one the momentum needs).
+    if (fusesLatticeUpdates()) {
+        latticePrepare(mineBegin, mineEnd);
+        // the momentum sum reads the neighbours' ρ and P
+#pragma omp barrier
+        lattice_.momentum(kernel_, LatticeViscosity{params_.alpha, params_.beta, c_}, accInternal_,
+                          mineBegin, mineEnd);
+        return;
+    }
     if (lattice) lattice_.deformation(deformation_, mineBegin, mineEnd);
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -607,9 +606,10 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
     // particles' earlier loops wrote, it follows without a barrier (nowait).
 #pragma omp parallel num_threads(team)
     {
-        // 1. Kick; the mid-step positions and the volumes the drift reads. The loop also notes
-        // this thread's particles, [mineBegin, mineEnd): schedule(static) without a chunk size
-        // gives a thread one contiguous chunk, the same in every such loop over n.
+        // 1. Kick; the mid-step positions and the volumes the drift reads. First this thread's
+        // particles, [mineBegin, mineEnd): schedule(static) without a chunk size gives a thread
+        // one contiguous chunk, the same in every such loop over n, so the loops below run over
+        // that chunk (on the lattice, vectorised: latticeKick) as an `omp for` would.
         bool plain = true;
         Real moved2 = 0.0;
         std::size_t mineBegin = n, mineEnd = 0;
@@ -617,6 +617,10 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
         for (std::size_t i = 0; i < n; ++i) {
             if (mineBegin == n) mineBegin = i;
             mineEnd = i + 1;
+        }
+        if (fusesLatticeUpdates())
+            plain = latticeKick<true>(halfDt, externalForce, mineBegin, mineEnd);
+        for (std::size_t i = fusesLatticeUpdates() ? mineEnd : mineBegin; i < mineEnd; ++i) {
             kickParticle(i, halfDt, externalForce);
             midPosition_[i] = p_.position[i] + halfDt * p_.velocity[i];
             volume_[i] = p_.mass[i] / p_.density[i];
@@ -656,7 +660,10 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
         // On the lattice (no XSPH), the sums Ḟ and F, then L = Ḟ F⁻¹ in the update; a state
         // that is not plain takes the pair lists' path, as it would without the lattice.
         const bool latticeRates = lattice && plainState_;
-        if (latticeRates) {
+        const bool fused = latticeRates && fusesLatticeUpdates();
+        if (fused) {
+            latticeAdvance(dt, mineBegin, mineEnd);
+        } else if (latticeRates) {
             lattice_.rates(gradient_, midDeformation_, mineBegin, mineEnd);
         } else if (params_.xsph > 0.0 || !plainState_) {
 #pragma omp for schedule(static) nowait
@@ -667,10 +674,10 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
             for (std::size_t i = 0; i < n; ++i)
                 driftRates<false>(i);
         }
-        std::size_t first = n;
+        std::size_t first = fused ? firstBad(mineBegin, mineEnd) : n;
         moved2 = 0.0;
 #pragma omp for schedule(static) nowait
-        for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t i = 0; i < (fused ? 0 : n); ++i) {
             advanceParticle(i, dt, latticeRates);
             if (lattice) lattice_.setPosition(i, p_.position[i]);
             if (first == n && !particleOk(i)) first = i;
@@ -708,10 +715,14 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
             // 4. kick, check.
             computeAcceleration(rebuild, mineBegin, mineEnd);
             first = n;
-#pragma omp for schedule(static) nowait
-            for (std::size_t i = 0; i < n; ++i) {
-                kickParticle(i, halfDt, externalForce);
-                if (first == n && !particleOk(i)) first = i;
+            if (fusesLatticeUpdates()) {
+                latticeKick<false>(halfDt, externalForce, mineBegin, mineEnd);
+                first = firstBad(mineBegin, mineEnd);
+            } else {
+                for (std::size_t i = mineBegin; i < mineEnd; ++i) {
+                    kickParticle(i, halfDt, externalForce);
+                    if (first == n && !particleOk(i)) first = i;
+                }
             }
             reportBad(first);
         }
@@ -721,25 +732,47 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
     if (timed) timeStep(team, omp_get_wtime() - start);
 }
 
-bool SolidSolver::particleOk(std::size_t i) const {
-    // Runs twice per particle per sub-step, so without a branch per entry: x − x is +0 for a
-    // finite x and NaN for ±∞ and NaN, so a sum of such differences is 0 exactly when every
-    // entry is finite (two partial sums, to shorten the chain of additions). Eigen's
-    // allFinite() tested and branched entry by entry (5 % of a floe run's time).
-    const Vec& x = p_.position[i];
-    const Vec& v = p_.velocity[i];
-    const Mat& s = p_.stress[i];
-    Real a = p_.stressZZ[i] - p_.stressZZ[i], b = 0.0;
+namespace {
+/// The watchdog's test (SolidSolver::particleOk) on one particle's state. Without a branch per
+/// entry: x − x is +0 for a finite x and NaN for ±∞ and NaN, so a sum of such differences is 0
+/// exactly when every entry is finite (two partial sums, to shorten the chain of additions).
+/// Eigen's allFinite() tested and branched entry by entry (5 % of a floe run's time).
+[[gnu::always_inline]] inline bool stateOk(const Vec& x, const Vec& v, const Mat& s, Real zz,
+                                           Real rho, Real rhoLo, Real rhoHi) {
+    Real a = zz - zz, b = 0.0;
     for (int d = 0; d < kDim; ++d) {
         a += (x[d] - x[d]) + (v[d] - v[d]);
         for (int e = 0; e < kDim; ++e)
             b += s(d, e) - s(d, e);
     }
-    const Real rho0 = material_.referenceDensity();
-    const Real rho = p_.density[i];
     // Non-short-circuit & on the comparisons (false for NaN too).
-    return ((a + b) == 0.0) & (rho >= params_.densityMin * rho0) &
-           (rho <= params_.densityMax * rho0);
+    return ((a + b) == 0.0) & (rho >= rhoLo) & (rho <= rhoHi);
+}
+} // namespace
+
+bool SolidSolver::particleOk(std::size_t i) const {
+    // Runs twice per particle per sub-step (firstBad: once per thread's share, vectorised).
+    const Real rho0 = material_.referenceDensity();
+    return stateOk(p_.position[i], p_.velocity[i], p_.stress[i], p_.stressZZ[i], p_.density[i],
+                   params_.densityMin * rho0, params_.densityMax * rho0);
+}
+
+std::size_t SolidSolver::firstBad(std::size_t begin, std::size_t end) const {
+    const Vec* __restrict x = p_.position.data();
+    const Vec* __restrict v = p_.velocity.data();
+    const Mat* __restrict s = p_.stress.data();
+    const Real* __restrict zz = p_.stressZZ.data();
+    const Real* __restrict rho = p_.density.data();
+    const Real rho0 = material_.referenceDensity();
+    const Real lo = params_.densityMin * rho0, hi = params_.densityMax * rho0;
+    int bad = 0;
+#pragma omp simd reduction(| : bad)
+    for (std::size_t i = begin; i < end; ++i)
+        bad |= stateOk(x[i], v[i], s[i], zz[i], rho[i], lo, hi) ? 0 : 1;
+    if (bad == 0) return p_.size();
+    for (std::size_t i = begin; i < end; ++i)
+        if (!particleOk(i)) return i;
+    return p_.size();
 }
 
 void SolidSolver::reportBad(std::size_t first) {

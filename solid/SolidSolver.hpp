@@ -116,6 +116,11 @@ class SolidSolver {
     bool usesPlateLattice() const {
         return latticeAllowed_ && lattice_.active() && !(params_.xsph > 0.0);
     }
+    /// Whether, on the lattice, the particles' own updates run inside its loops as well (the
+    /// Hooke–Jaumann law; latticeAdvance, latticePrepare).
+    bool fusesLatticeUpdates() const {
+        return usesPlateLattice() && params_.law == ConstitutiveLaw::HookeJaumann;
+    }
 
     /// Simulated time (sum of the steps taken) and step count.
     Real time() const { return time_; }
@@ -149,6 +154,9 @@ class SolidSolver {
     // The watchdog: a particle is bad if its position, velocity or stress is not finite or
     // its density is outside [densityMin, densityMax] ρ0 (or NaN).
     bool particleOk(std::size_t i) const;
+    /// The first particle of [begin, end) that fails particleOk(), or size(): one vectorised
+    /// pass, and a second, scalar, only when some particle fails.
+    std::size_t firstBad(std::size_t begin, std::size_t end) const;
     /// Fold one thread's first bad index into badParticle_ (from a parallel region).
     void reportBad(std::size_t first);
     /// Throw the watchdog's NumericalError naming badParticle_, if it is a particle.
@@ -174,6 +182,14 @@ class SolidSolver {
     static void foldLargest(Real& shared, Real mine);
     /// Per-particle inputs of the momentum sum: σ/ρ², R_i, M_i⁻¹ or F_i and P_i.
     void prepareParticle(std::size_t i);
+    /// fusesLatticeUpdates(): prepareParticle for the particles [begin, end) inside the
+    /// lattice's loop over F_i: ρ_i = m_i/(V⁰_i J_i) and P_i = J σ F⁻ᵀ = σ cof F, into the
+    /// particles and the lattice. Ends without a barrier.
+    void latticePrepare(std::size_t begin, std::size_t end);
+    /// fusesLatticeUpdates(): advanceParticle for [begin, end) inside the lattice's loop over
+    /// Ḟ_i and F_i at mid-step: L = Ḟ F⁻¹, ε̇ and Ω, σ by HookeJaumann::advance2d, and the
+    /// position (also into the lattice). Ends without a barrier.
+    void latticeAdvance(Real dt, std::size_t begin, std::size_t end);
     /// accInternal_ for every particle (work-shared), one instantiation per option.
     template <MomentumForm Form, bool Artificial> void accelerationPass();
     /// SolidPairs::Reference with the TL form and no artificial stress: the viscous term of
@@ -198,6 +214,11 @@ class SolidSolver {
     /// The momentum-equation acceleration of particle i without gravity and F/m.
     template <MomentumForm Form, bool Artificial> Vec internalAcceleration(std::size_t i) const;
     void kickParticle(std::size_t i, Real halfDt, std::span<const Vec> externalForce);
+    /// fusesLatticeUpdates(): kickParticle for [begin, end), vectorised; `First`: with the rest
+    /// of the step's first loop, returning whether all are plainVelocityAndVolume().
+    template <bool First>
+    bool latticeKick(Real halfDt, std::span<const Vec> externalForce, std::size_t begin,
+                     std::size_t end);
     /// Velocity gradient, continuity sum and XSPH velocity of particle i at the mid-step state.
     template <bool Xsph> void driftRates(std::size_t i);
     /// Stress, density and position update of particle i from its drift rates (with

@@ -142,3 +142,27 @@ TEST(HookeJaumann, RigidRotationKeepsPrincipalStressesOverManySteps) {
     // the reason for the objective update.
     EXPECT_GT((principal(euler) - p0).norm(), 0.1 * p0.norm());
 }
+
+// advance2d, the lattice path's scalar form of advance(): the same update to round-off, in
+// plane strain and in plane stress, for a rate with stretch, shear and a large spin (ω dt
+// 0.5). Seen failing with the sign of the Cayley transform's b flipped.
+TEST(HookeJaumann, Advance2dIsAdvanceInScalars) {
+    if constexpr (kDim == 2) {
+        for (PlaneState plane : {PlaneState::Strain, PlaneState::Stress}) {
+            const HookeJaumann law(kRubber.shearModulus(), kRubber.bulkModulus(), plane);
+            Mat L;
+            L << 0.3, -40.0, 60.0, -0.2;
+            const Real dt = 0.01;
+            Mat sigma = preStress();
+            Real zz = 2.0e3;
+            law.advance(sigma, zz, L, dt);
+            Mat s = preStress();
+            Real szz = 2.0e3;
+            law.advance2d(s(0, 0), s(0, 1), s(1, 0), s(1, 1), szz, L(0, 0), L(0, 1), L(1, 0),
+                          L(1, 1), dt);
+            EXPECT_LT((s - sigma).norm(), 1e-13 * sigma.norm()) << s << "\nvs\n" << sigma;
+            EXPECT_NEAR(szz, zz, 1e-13 * std::abs(zz) + 1e-9);
+            EXPECT_GT((sigma - preStress()).norm(), 0.1 * preStress().norm()); // it turned
+        }
+    }
+}

@@ -202,3 +202,35 @@ TEST(PlateLattice, NotUsedWithXsphOrHourglassControl) {
     p.pairs = SolidPairs::Current;
     EXPECT_FALSE(SolidSolver(plate(0.0, 0.0, 0.1, 0.01, dx), m, dx, p).usesPlateLattice());
 }
+
+// The watchdog of the lattice's vectorised updates (SolidSolver::firstBad) against the pair
+// lists' per-particle one: the squeezed gate plate with densityMax just above 1 stops at the
+// same step on the same particle (step 3, particle 506). Seen failing with firstBad reporting no
+// particle (the run then went on past the bound).
+TEST(PlateLattice, WatchdogStopsWhereThePairListsStop) {
+    using floe::test::GatePlate;
+    auto stopOf = [](bool lattice) -> std::string {
+        SolidParticles p = GatePlate::particles();
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (!p.clamped[i]) p.velocity[i][kUp] = p.position[i][kUp] < 0.04 ? 0.5 : -0.5;
+        SolidParameters parameters;
+        parameters.pairs = SolidPairs::Reference;
+        parameters.densityMax = 1.003;
+        SolidSolver solver(std::move(p), GatePlate::material(), GatePlate::dx, parameters);
+        solver.setPlateLattice(lattice);
+        EXPECT_EQ(solver.usesPlateLattice(), lattice);
+        const Real dt = solver.stableTimeStep();
+        for (int k = 0; k < 2000; ++k) {
+            try {
+                solver.step(dt);
+            } catch (const NumericalError& e) {
+                return e.what();
+            }
+        }
+        return "no stop";
+    };
+    const std::string list = stopOf(false), lattice = stopOf(true);
+    EXPECT_NE(list, "no stop");
+    EXPECT_NE(list.find("density"), std::string::npos) << list;
+    EXPECT_EQ(lattice, list);
+}
