@@ -2,8 +2,8 @@
 /// A layout proposal for the solid's total-Lagrangian pair sums, measured before it was built
 /// (issue 15; docs/PERFORMANCE.md, "The peer rebuilt on this host"). solid/PlateLattice is the
 /// built version; this stand-alone kernel (y fastest, compile-time offsets, L formed in the
-/// pass) stays as the yardstick its `rates` pass is compared with ("The plate lattice"). The kernel is the drift's
-/// pass with the reference pairs (SolidSolver::driftRates): for each particle
+/// pass) stays as the yardstick its `rates` pass is compared with ("The plate lattice"). The kernel
+/// is the drift's pass with the reference pairs (SolidSolver::driftRates): for each particle
 ///   Ḟ_i = Σ_j (v_j − v_i) ⊗ g⁰_ij,  F_i = Σ_j (x_j − x_i) ⊗ g⁰_ij,  L_i = Ḟ_i F_i⁻¹,
 /// on the floe_flexure plate's lattice (400 × 4 particles, dx 2.5 mm, the pairs within 2 dx).
 ///  - layoutCsr: the solver's layout today, a compressed pair list and Eigen 2-vectors per
