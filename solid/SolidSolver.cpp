@@ -382,8 +382,6 @@ void SolidSolver::computeAcceleration(bool rebuild, std::size_t mineBegin, std::
     if (rebuild) buildList(p_.position);
     const std::size_t n = p_.size();
     const bool lattice = usesPlateLattice();
-    // The lattice's sums write F and a of this thread's particles only, which the loops after
-    // them read: no barrier after either (the prepare loop's is the one the momentum needs).
     if (fusesLatticeUpdates()) {
         latticePrepare(mineBegin, mineEnd);
         // the momentum sum reads the neighbours' ρ and P
@@ -392,6 +390,8 @@ void SolidSolver::computeAcceleration(bool rebuild, std::size_t mineBegin, std::
                           mineBegin, mineEnd);
         return;
     }
+    // The lattice's sums write F and a of this thread's particles only, which the loops after
+    // them read: no barrier after either (the prepare loop's is the one the momentum needs).
     if (lattice) lattice_.deformation(deformation_, mineBegin, mineEnd);
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -601,6 +601,7 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
     // built of the mid-step and of the end-of-step positions
     Real movedMid2 = 0.0, movedEnd2 = 0.0;
     const bool lattice = usesPlateLattice();
+    const bool fusedUpdates = fusesLatticeUpdates();
     // One parallel region per step. Its loops are all schedule(static) over the n particles,
     // so a thread gets the same particles in each; where a loop reads only what its own
     // particles' earlier loops wrote, it follows without a barrier (nowait).
@@ -618,21 +619,22 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
             if (mineBegin == n) mineBegin = i;
             mineEnd = i + 1;
         }
-        if (fusesLatticeUpdates())
+        if (fusedUpdates)
             plain = latticeKick<true>(halfDt, externalForce, mineBegin, mineEnd);
-        for (std::size_t i = fusesLatticeUpdates() ? mineEnd : mineBegin; i < mineEnd; ++i) {
-            kickParticle(i, halfDt, externalForce);
-            midPosition_[i] = p_.position[i] + halfDt * p_.velocity[i];
-            volume_[i] = p_.mass[i] / p_.density[i];
-            laggedVelocity_[i] = p_.velocity[i];
-            if (lattice) {
-                lattice_.setMidPosition(i, midPosition_[i]);
-                lattice_.setVelocity(i, p_.velocity[i]);
+        else
+            for (std::size_t i = mineBegin; i < mineEnd; ++i) {
+                kickParticle(i, halfDt, externalForce);
+                midPosition_[i] = p_.position[i] + halfDt * p_.velocity[i];
+                volume_[i] = p_.mass[i] / p_.density[i];
+                laggedVelocity_[i] = p_.velocity[i];
+                if (lattice) {
+                    lattice_.setMidPosition(i, midPosition_[i]);
+                    lattice_.setVelocity(i, p_.velocity[i]);
+                }
+                plain = plain && plainVelocityAndVolume(p_.velocity[i], volume_[i]);
+                if (verlet)
+                    moved2 = std::max(moved2, (midPosition_[i] - listPosition_[i]).squaredNorm());
             }
-            plain = plain && plainVelocityAndVolume(p_.velocity[i], volume_[i]);
-            if (verlet)
-                moved2 = std::max(moved2, (midPosition_[i] - listPosition_[i]).squaredNorm());
-        }
         if (!plain) {
 #pragma omp atomic write
             plainState_ = false;
@@ -660,7 +662,7 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
         // On the lattice (no XSPH), the sums Ḟ and F, then L = Ḟ F⁻¹ in the update; a state
         // that is not plain takes the pair lists' path, as it would without the lattice.
         const bool latticeRates = lattice && plainState_;
-        const bool fused = latticeRates && fusesLatticeUpdates();
+        const bool fused = latticeRates && fusedUpdates;
         if (fused) {
             latticeAdvance(dt, mineBegin, mineEnd);
         } else if (latticeRates) {
@@ -674,15 +676,20 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
             for (std::size_t i = 0; i < n; ++i)
                 driftRates<false>(i);
         }
-        std::size_t first = fused ? firstBad(mineBegin, mineEnd) : n;
+        std::size_t first = n;
         moved2 = 0.0;
+        if (fused) {
+            first = firstBad(mineBegin, mineEnd); // latticeAdvance did the update
+        } else {
+            // (`fused` is the same on every thread, so all or none meet this work-sharing loop)
 #pragma omp for schedule(static) nowait
-        for (std::size_t i = 0; i < (fused ? 0 : n); ++i) {
-            advanceParticle(i, dt, latticeRates);
-            if (lattice) lattice_.setPosition(i, p_.position[i]);
-            if (first == n && !particleOk(i)) first = i;
-            if (verlet)
-                moved2 = std::max(moved2, (p_.position[i] - listPosition_[i]).squaredNorm());
+            for (std::size_t i = 0; i < n; ++i) {
+                advanceParticle(i, dt, latticeRates);
+                if (lattice) lattice_.setPosition(i, p_.position[i]);
+                if (first == n && !particleOk(i)) first = i;
+                if (verlet)
+                    moved2 = std::max(moved2, (p_.position[i] - listPosition_[i]).squaredNorm());
+            }
         }
         reportBad(first);
         if (verlet) foldLargest(movedEnd2, moved2);
@@ -715,7 +722,7 @@ void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
             // 4. kick, check.
             computeAcceleration(rebuild, mineBegin, mineEnd);
             first = n;
-            if (fusesLatticeUpdates()) {
+            if (fusedUpdates) {
                 latticeKick<false>(halfDt, externalForce, mineBegin, mineEnd);
                 first = firstBad(mineBegin, mineEnd);
             } else {
@@ -751,7 +758,8 @@ namespace {
 } // namespace
 
 bool SolidSolver::particleOk(std::size_t i) const {
-    // Runs twice per particle per sub-step (firstBad: once per thread's share, vectorised).
+    // Twice per particle per sub-step off the lattice; on it, firstBad runs stateOk vectorised
+    // and calls this only to find the particle that failed.
     const Real rho0 = material_.referenceDensity();
     return stateOk(p_.position[i], p_.velocity[i], p_.stress[i], p_.stressZZ[i], p_.density[i],
                    params_.densityMin * rho0, params_.densityMax * rho0);
