@@ -239,33 +239,59 @@ void CoupledStepper::subSteps(Real t0, Real dts, CoupledStepReport& r) {
         springSum_.assign(n, Vec::Zero());
         springWork_.assign(n, 0.0);
     }
+    // Without the springs only the loaded particles' force changes from one sub-step to the
+    // next (a mooring line holds a few particles of 1600): the others keep load + (+0), which
+    // is what the pass over all particles gave them, and their +0 terms left the sums of the
+    // external force and its work unchanged (a sum that starts at +0 never becomes −0). So the
+    // passes in a sub-step run over the loaded particles only, bit for bit as over all, while
+    // the solid's other threads do not wait on a serial pass over n.
+    const std::span<const Index> loaded =
+        External ? external_->particles() : std::span<const Index>{};
+    if constexpr (!Springs)
+        for (std::size_t i = 0; i < n; ++i)
+            totalForce_[i] = load_[i] + Vec::Zero();
     for (int k = 0; k < r.subSteps; ++k) {
-        if (External) external_->evaluate(t0 + k * dts, s, externalForce_);
-        // The springs act on the solid's departure from the path the dummy layer was given in
-        // this fluid step (x0 + t v_layer; v_layer is meanVelocity_, renewed only after the
-        // sub-steps), which the water has not yet answered.
-        const Real t = k * dts;
-        for (std::size_t i = 0; i < n; ++i) {
-            Vec f = load_[i];
-            if (External) {
-                f += externalForce_[i];
-                r.externalOnSolid += externalForce_[i];
-            }
-            if (Springs) {
+        if (External) external_->evaluateLoaded(t0 + k * dts, s, externalForce_);
+        if constexpr (Springs) {
+            // The springs act on the solid's departure from the path the dummy layer was given
+            // in this fluid step (x0 + t v_layer; v_layer is meanVelocity_, renewed only after
+            // the sub-steps), which the water has not yet answered.
+            const Real t = k * dts;
+            for (std::size_t i = 0; i < n; ++i) {
+                Vec f = load_[i];
+                if (External) {
+                    f += externalForce_[i];
+                    r.externalOnSolid += externalForce_[i];
+                }
                 const Vec spring = -springK_[i] * (s.position[i] - x0_[i] - t * meanVelocity_[i]);
                 springForce_[i] = spring;
                 springSum_[i] += spring;
                 f += spring;
+                totalForce_[i] = f;
+                subStart_[i] = s.position[i];
             }
-            totalForce_[i] = f;
-            subStart_[i] = s.position[i];
+        } else {
+            for (const Index li : loaded) {
+                const auto i = static_cast<std::size_t>(li);
+                totalForce_[i] = load_[i] + externalForce_[i];
+                r.externalOnSolid += externalForce_[i];
+                subStart_[i] = s.position[i];
+            }
         }
         solid_.step(dts, totalForce_);
-        for (std::size_t i = 0; i < n; ++i) {
-            if (s.clamped[i]) continue;
-            const Vec dx = s.position[i] - subStart_[i];
-            if (External) r.workExternal += externalForce_[i].dot(dx);
-            if (Springs) springWork_[i] += springForce_[i].dot(dx);
+        if constexpr (Springs) {
+            for (std::size_t i = 0; i < n; ++i) {
+                if (s.clamped[i]) continue;
+                const Vec dx = s.position[i] - subStart_[i];
+                if (External) r.workExternal += externalForce_[i].dot(dx);
+                springWork_[i] += springForce_[i].dot(dx);
+            }
+        } else {
+            for (const Index li : loaded) {
+                const auto i = static_cast<std::size_t>(li);
+                if (!s.clamped[i])
+                    r.workExternal += externalForce_[i].dot(s.position[i] - subStart_[i]);
+            }
         }
     }
     const Real count = static_cast<Real>(r.subSteps);

@@ -5,6 +5,22 @@
 
 namespace floe {
 
+void ExternalLoads::add(std::unique_ptr<ExternalLoad> load) {
+    const std::span<const Index> mine = load->particles();
+    particles_.insert(particles_.end(), mine.begin(), mine.end());
+    std::sort(particles_.begin(), particles_.end());
+    particles_.erase(std::unique(particles_.begin(), particles_.end()), particles_.end());
+    loads_.push_back(std::move(load));
+}
+
+void ExternalLoads::evaluateLoaded(Real t, const SolidParticles& s, Field<Vec>& force) {
+    if (force.size() != s.size()) return evaluate(t, s, force);
+    for (Index i : particles_)
+        force[static_cast<std::size_t>(i)] = Vec::Zero();
+    for (auto& l : loads_)
+        l->addForce(t, s, force);
+}
+
 void ExternalLoads::evaluate(Real t, const SolidParticles& s, Field<Vec>& force) {
     force.resize(s.size());
     std::fill(force.begin(), force.end(), Vec::Zero());

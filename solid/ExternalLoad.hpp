@@ -23,6 +23,8 @@ class ExternalLoad {
     virtual void addForce(Real t, const SolidParticles& s, std::span<Vec> force) = 0;
     /// The total force the last addForce applied to the solid.
     virtual Vec applied() const = 0;
+    /// The particles addForce writes to (the only entries of `force` it touches).
+    virtual std::span<const Index> particles() const = 0;
     /// The force on the outside holder (anchor, loading device): −applied().
     Vec reaction() const { return -applied(); }
 };
@@ -30,17 +32,25 @@ class ExternalLoad {
 /// Several loads, evaluated together into one force field.
 class ExternalLoads {
   public:
-    void add(std::unique_ptr<ExternalLoad> load) { loads_.push_back(std::move(load)); }
+    void add(std::unique_ptr<ExternalLoad> load);
     bool empty() const { return loads_.empty(); }
     std::size_t size() const { return loads_.size(); }
     const ExternalLoad& operator[](std::size_t k) const { return *loads_[k]; }
     /// `force` ← Σ loads at (t, s); resized to the particle count (no allocation once sized).
     void evaluate(Real t, const SolidParticles& s, Field<Vec>& force);
+    /// The same, for a `force` that holds +0 outside particles() (as evaluate leaves it, and as
+    /// a sub-step loop that writes nothing else into it keeps it): only the loaded entries are
+    /// reset, so a sub-step costs the loaded particles, not all n (a field of another size is
+    /// evaluated in full).
+    void evaluateLoaded(Real t, const SolidParticles& s, Field<Vec>& force);
+    /// Every particle some load writes to, ascending, each once.
+    std::span<const Index> particles() const { return particles_; }
     /// The power Σ_i F_i · v_i of `force` at the velocities of `s` (clamped particles excluded).
     Real power(const SolidParticles& s, std::span<const Vec> force) const;
 
   private:
     std::vector<std::unique_ptr<ExternalLoad>> loads_;
+    Field<Index> particles_;
 };
 
 /// Add `total` to `force`, shared among `particles` in proportion to their mass (a load on a

@@ -18,6 +18,7 @@ class MooringLine final : public ExternalLoad {
 
     void addForce(Real t, const SolidParticles& s, std::span<Vec> force) override;
     Vec applied() const override { return applied_; }
+    std::span<const Index> particles() const override { return attachment_; }
 
     /// Line tension of the last evaluation [N/m] (0 when slack).
     Real tension() const { return tension_; }

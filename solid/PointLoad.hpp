@@ -16,6 +16,7 @@ class PointLoad final : public ExternalLoad {
 
     void addForce(Real t, const SolidParticles& s, std::span<Vec> force) override;
     Vec applied() const override { return applied_; }
+    std::span<const Index> particles() const override { return particles_; }
     /// The ramp factor in [0, 1] at time t.
     Real ramp(Real t) const;
 

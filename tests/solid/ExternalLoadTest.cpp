@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace floe;
@@ -102,4 +103,29 @@ TEST(NearestMaterialPoint, NothingWithinReachIsEmpty) {
     const SolidParticles p = plate();
     EXPECT_TRUE(nearestMaterialPoint(p, v2(0.3, 0.3), 0.01, 0.01).empty());
     EXPECT_EQ(nearestMaterialPoint(p, v2(0.095, 0.015), 0.01, 0.01).size(), 1u);
+}
+
+TEST(ExternalLoads, EvaluatingTheLoadedParticlesOnlyGivesEvaluatesField) {
+    // The coupled sub-steps reset and sum only the particles some load writes to: through a
+    // ramp and a line that goes taut and slack again, the field equals a full evaluation's.
+    SolidParticles p = plate();
+    ExternalLoads all;
+    Field<Index> corner = nearestMaterialPoint(p, v2(0.005, 0.005), 0.01, 0.01);
+    all.add(std::make_unique<MooringLine>(corner, v2(-0.5, 0.005), 200.0, 0.6));
+    all.add(std::make_unique<PointLoad>(nearestMaterialPoint(p, v2(0.05, 0.01), 0.01, 0.01),
+                                        v2(0.0, -30.0), 2.0));
+    all.add(std::make_unique<PointLoad>(corner, v2(5.0, 0.0), 0.0)); // shares the corner
+    ASSERT_EQ(all.particles().size(), 5u);                           // ascending, the corner once
+    EXPECT_TRUE(std::is_sorted(all.particles().begin(), all.particles().end()));
+    Field<Vec> sparse, full;
+    const Real shifts[] = {0.0, 0.2, 0.2, -0.4, 0.0}; // slack, taut, taut, slack, slack
+    for (int k = 0; k < 5; ++k) {
+        for (Vec& x : p.position)
+            x[0] += shifts[k];
+        all.evaluateLoaded(0.5 * k, p, sparse);
+        all.evaluate(0.5 * k, p, full);
+        ASSERT_EQ(sparse.size(), p.size());
+        for (std::size_t i = 0; i < p.size(); ++i)
+            EXPECT_EQ(sparse[i], full[i]) << "evaluation " << k << ", particle " << i;
+    }
 }
