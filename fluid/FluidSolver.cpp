@@ -367,33 +367,44 @@ template <bool Viscous> void FluidSolver::forcePassHalf(std::span<const Vec> ext
             invRho[i] = 1.0 / p_.density[i];
         }
         pairs_.forEachRow([&](std::size_t i, std::span<const Index> later) {
-            const Vec xi = p_.position[i];
-            const Vec vi = viscousVelocity_[i];
-            const Real pI = p_.pressure[i], rhoI = p_.density[i], Vi = volume_[i];
-            const Real invRhoI = invRho[i], mI = p_.mass[i];
+            // Restrict pointers and a local kernel: see renormalisedGradient (half pairs).
+            const Vec* __restrict x = p_.position.data();
+            const Vec* __restrict vv = viscousVelocity_.data();
+            const Real* __restrict pr = p_.pressure.data();
+            const Real* __restrict rho = p_.density.data();
+            const Real* __restrict vol = volume_.data();
+            const Real* __restrict mass = p_.mass.data();
+            const Real* __restrict inv = invRho.data();
+            Vec* __restrict a = acc.data();
+            const WendlandC2 W = kernel_;
+            const Real cut2 = support2;
+            const Vec xi = x[i];
+            const Vec vi = vv[i];
+            const Real pI = pr[i], rhoI = rho[i], Vi = vol[i];
+            const Real invRhoI = inv[i], mI = mass[i];
             Vec accI = Vec::Zero();
             for (Index jj : later) {
                 const auto j = static_cast<std::size_t>(jj);
-                const Vec rij = xi - p_.position[j];
+                const Vec rij = xi - x[j];
                 const Real r2 = rij.squaredNorm();
-                if (r2 >= support2) continue;
-                const Real Fij = kernel_.dWdrOverR(std::sqrt(r2));
-                const Real pSum = pI + p_.pressure[j];
-                Real fi = volume_[j] * pSum * invRhoI;
-                Real fj = Vi * pSum * invRho[j];
+                if (r2 >= cut2) continue;
+                const Real Fij = W.dWdrOverR(std::sqrt(r2));
+                const Real pSum = pI + pr[j];
+                Real fi = vol[j] * pSum * invRhoI;
+                Real fj = Vi * pSum * inv[j];
                 if constexpr (Viscous) {
-                    const Real vr = (vi - viscousVelocity_[j]).dot(rij);
+                    const Real vr = (vi - vv[j]).dot(rij);
                     if (vr < 0.0) {
-                        const Real pi = fluid::artificialViscosity(vr, r2, h, alpha, c0,
-                                                                   0.5 * (rhoI + p_.density[j]));
-                        fi += p_.mass[j] * pi;
+                        const Real pi =
+                            fluid::artificialViscosity(vr, r2, h, alpha, c0, 0.5 * (rhoI + rho[j]));
+                        fi += mass[j] * pi;
                         fj += mI * pi;
                     }
                 }
                 accI -= (Fij * fi) * rij;
-                acc[j] += (Fij * fj) * rij;
+                a[j] += (Fij * fj) * rij;
             }
-            acc[i] += accI;
+            a[i] += accI;
         });
 #pragma omp for schedule(static)
         for (std::ptrdiff_t i = 0; i < ns; ++i) {
@@ -434,37 +445,47 @@ void FluidSolver::continuityPassHalf() {
             dv[i].setZero();
         }
         pairs_.forEachRow([&](std::size_t i, std::span<const Index> later) {
-            const Vec xi = p_.position[i];
-            const Vec vi = p_.velocity[i];
-            const Real rhoI = p_.density[i], Vi = volume_[i];
-            const Vec gI = gradRho_[i];
+            // Restrict pointers and a local kernel: see renormalisedGradient (half pairs).
+            const Vec* __restrict x = p_.position.data();
+            const Vec* __restrict v = p_.velocity.data();
+            const Real* __restrict rho = p_.density.data();
+            const Real* __restrict vol = volume_.data();
+            const Vec* __restrict grad = gradRho_.data();
+            Real* __restrict dr = drho.data();
+            Real* __restrict df = diffusion.data();
+            Vec* __restrict dvel = dv.data();
+            const WendlandC2 W = kernel_;
+            const Real cut2 = support2, hh = h, xs = xsph;
+            const Vec xi = x[i];
+            const Vec vi = v[i];
+            const Real rhoI = rho[i], Vi = vol[i];
+            const Vec gI = grad[i];
             Real drhoI = 0.0, diffusionI = 0.0;
             Vec dvI = Vec::Zero();
             for (Index jj : later) {
                 const auto j = static_cast<std::size_t>(jj);
-                const Vec rij = xi - p_.position[j];
+                const Vec rij = xi - x[j];
                 const Real r2 = rij.squaredNorm();
-                if (r2 >= support2) continue;
+                if (r2 >= cut2) continue;
                 const Real r = std::sqrt(r2);
-                const Vec gradW = kernel_.dWdrOverR(r) * rij;
-                const Vec vji = p_.velocity[j] - vi;
+                const Vec gradW = W.dWdrOverR(r) * rij;
+                const Vec vji = v[j] - vi;
                 const Real vg = vji.dot(gradW);
                 const Real pg =
-                    fluid::deltaDiffusion(rhoI, p_.density[j], rij, r2, h, gI, gradRho_[j])
-                        .dot(gradW);
-                drhoI -= volume_[j] * vg;
-                drho[j] -= Vi * vg;
-                diffusionI += volume_[j] * pg;
-                diffusion[j] -= Vi * pg;
-                if (xsph != 0.0) {
-                    const Vec wv = kernel_.W(r) * vji;
-                    dvI += volume_[j] * wv;
-                    dv[j] -= Vi * wv;
+                    fluid::deltaDiffusion(rhoI, rho[j], rij, r2, hh, gI, grad[j]).dot(gradW);
+                drhoI -= vol[j] * vg;
+                dr[j] -= Vi * vg;
+                diffusionI += vol[j] * pg;
+                df[j] -= Vi * pg;
+                if (xs != 0.0) {
+                    const Vec wv = W.W(r) * vji;
+                    dvI += vol[j] * wv;
+                    dvel[j] -= Vi * wv;
                 }
             }
-            drho[i] += drhoI;
-            diffusion[i] += diffusionI;
-            dv[i] += dvI;
+            dr[i] += drhoI;
+            df[i] += diffusionI;
+            dvel[i] += dvI;
         });
 #pragma omp for schedule(static)
         for (std::ptrdiff_t i = 0; i < ns; ++i) {

@@ -66,25 +66,35 @@ void renormalisedGradient(std::span<const Vec> position, std::span<const Real> f
         // Pair (i, j): r r^T is the same from both sides, and (f_j − f_i) r_ij = (f_i − f_j) r_ji;
         // i's terms are summed in registers and added once, j's go straight to its entry.
         pairs.forEachRow([&](std::size_t i, std::span<const Index> later) {
-            const Vec xi = position[i];
-            const Real fi = f[i], Vi = volume[i];
+            // The inputs as restrict pointers and the kernel as a local copy: j's sums are
+            // stores of doubles, which the compiler must otherwise assume may change the
+            // kernel's constants or the spans, and reload them for every pair.
+            const Vec* __restrict x = position.data();
+            const Real* __restrict fv = f.data();
+            const Real* __restrict vol = volume.data();
+            Mat* __restrict mat = matrix.data();
+            Vec* __restrict rh = rhs.data();
+            const WendlandC2 W = kernel;
+            const Real cut2 = support2;
+            const Vec xi = x[i];
+            const Real fi = fv[i], Vi = vol[i];
             Mat A = Mat::Zero();
             Vec b = Vec::Zero();
             for (Index jj : later) {
                 const auto j = static_cast<std::size_t>(jj);
-                const Vec rij = xi - position[j];
+                const Vec rij = xi - x[j];
                 const Real r2 = rij.squaredNorm();
-                if (r2 >= support2) continue;
-                const Real Fij = kernel.dWdrOverR(std::sqrt(r2));
+                if (r2 >= cut2) continue;
+                const Real Fij = W.dWdrOverR(std::sqrt(r2));
                 const Mat rr = rij * rij.transpose();
-                A.noalias() -= (volume[j] * Fij) * rr;
-                matrix[j].noalias() -= (Vi * Fij) * rr;
-                const Vec df = ((f[j] - fi) * Fij) * rij;
-                b += volume[j] * df;
-                rhs[j] += Vi * df;
+                A.noalias() -= (vol[j] * Fij) * rr;
+                mat[j].noalias() -= (Vi * Fij) * rr;
+                const Vec df = ((fv[j] - fi) * Fij) * rij;
+                b += vol[j] * df;
+                rh[j] += Vi * df;
             }
-            matrix[i] += A;
-            rhs[i] += b;
+            mat[i] += A;
+            rh[i] += b;
         });
 #pragma omp for schedule(static)
         for (std::ptrdiff_t i = 0; i < n; ++i)
