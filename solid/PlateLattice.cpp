@@ -107,6 +107,41 @@ bool PlateLattice::build(std::span<const Vec> X, const NeighbourList& pairs,
         slotA_[s] = static_cast<int>(offsets[s].second);
         slotB_[s] = static_cast<int>(offsets[s].first);
     }
+    // 4. The slots of F and Ḟ: a slot whose g⁰ are all negligible (kNegligibleWeight) adds
+    // terms below the last bit of any sum that is not itself within 1e-30 of zero, so leaving
+    // it out gives the same F (floe_flexure's probes and snapshots equal to the bit over
+    // 66 000 sub-steps) with a third less work on a plate whose lists reach the support
+    // radius (the floe plate at h_s = dx_s: 8 of 12 slots). The momentum keeps every slot:
+    // its viscosity is evaluated at the current distance, which falls inside the support.
+    Real largest = 0.0;
+    for (std::size_t e = 0; e < S * n; ++e)
+        largest = std::max({largest, std::abs(gx_[e]), std::abs(gy_[e])});
+    std::vector<std::size_t> used, unused;
+    for (std::size_t s = 0; s < S; ++s) {
+        bool any = false;
+        for (std::size_t i = 0; i < n && !any; ++i)
+            any = std::abs(gx_[s * n + i]) > kNegligibleWeight * largest ||
+                  std::abs(gy_[s * n + i]) > kNegligibleWeight * largest;
+        (any ? used : unused).push_back(s);
+    }
+    std::size_t G = used.size();
+    for (std::size_t fixed : kFixedSlots)
+        if (fixed >= G) {
+            G = fixed;
+            break;
+        }
+    if (G > S || used.empty()) G = S; // no smaller compiled count: keep every slot
+    gradientSlot_ = G == S ? std::vector<std::size_t>{} : used;
+    if (G == S)
+        for (std::size_t s = 0; s < S; ++s)
+            gradientSlot_.push_back(s);
+    for (std::size_t k = 0; gradientSlot_.size() < G; ++k)
+        gradientSlot_.push_back(unused[k]); // zero weights: their terms are ±0
+    for (Block& b : blocks) {
+        b.gradientOffset.clear();
+        for (std::size_t s : gradientSlot_)
+            b.gradientOffset.push_back(b.offset[s]);
+    }
     blocks_ = std::move(blocks);
     for (std::vector<Real>* f :
          {&cx_, &cy_, &mx_, &my_, &vx_, &vy_, &rho_, &p00_, &p01_, &p10_, &p11_, &mass_, &vol0_})

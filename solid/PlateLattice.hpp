@@ -54,6 +54,8 @@ class PlateLattice {
     std::size_t size() const { return n_; }
     std::size_t slotCount() const { return slotA_.size(); }
     std::size_t blockCount() const { return blocks_.size(); }
+    /// The slots F and Ḟ sum over (gradientSlot_): slotCount() or a smaller compiled count.
+    std::size_t gradientSlotCount() const { return gradientSlot_.size(); }
 
     // Fields, written by particle (by the thread that owns it) and read as neighbours.
     void setPosition(std::size_t i, const Vec& x) {
@@ -108,8 +110,9 @@ class PlateLattice {
     /// of F and Ḟ; it must write particle i's own fields only.
     template <bool Rates, class Sink>
     void forEachGradient(bool mid, std::size_t begin, std::size_t end, Sink&& sink) const {
-        withSlotCount(
-            [&](auto fixed) { gradientsOf<decltype(fixed)::value, Rates>(mid, begin, end, sink); });
+        withFixedCount(gradientSlot_.size(), [&](auto fixed) {
+            gradientsOf<decltype(fixed)::value, Rates>(mid, begin, end, sink);
+        });
     }
     /// The total-Lagrangian momentum with the viscosity of every approaching pair (the terms of
     /// SolidSolver::internalAcceleration with the reference pairs and no artificial stress):
@@ -120,6 +123,10 @@ class PlateLattice {
   private:
     /// Slot counts with kernels compiled for that count (the others run unvectorised).
     static constexpr std::size_t kFixedSlots[] = {8, 12, 20, 24};
+    /// A slot whose g⁰ are all below this fraction of the largest is left out of F and Ḟ: the
+    /// slots at exactly the support radius carry g⁰ of 1e-52 (the lattice positions' round-off
+    /// in q = r/h just below 2) against 1e2 for a neighbour.
+    static constexpr Real kNegligibleWeight = 1.0e-30;
     /// F_i at the end-of-step (`mid` false) or mid-step positions, and with Rates Ḟ_i too,
     /// handed to sink (forEachGradient).
     template <std::size_t FixedS, bool Rates, class Sink>
@@ -130,9 +137,12 @@ class PlateLattice {
     /// kernel(std::integral_constant<std::size_t, S>) with this lattice's slot count S when it
     /// is one of kFixedSlots, else with 0 (the count read at run time).
     template <class Kernel> void withSlotCount(Kernel&& kernel) const {
+        withFixedCount(slotCount(), std::forward<Kernel>(kernel));
+    }
+    template <class Kernel> static void withFixedCount(std::size_t count, Kernel&& kernel) {
         // The slot counts compiled with a constant count (kFixedSlots), others with a count
         // read at run time (not vectorised by GCC 12: an inner loop of unknown length).
-        switch (slotCount()) {
+        switch (count) {
         case 8:
             return kernel(std::integral_constant<std::size_t, 8>{});
         case 12:
@@ -147,7 +157,8 @@ class PlateLattice {
     }
     struct Block {
         std::size_t first = 0, count = 0;
-        std::vector<std::ptrdiff_t> offset; ///< index offset of each slot, a + b nx
+        std::vector<std::ptrdiff_t> offset;         ///< index offset of each slot, a + b nx
+        std::vector<std::ptrdiff_t> gradientOffset; ///< offset of each of gradientSlot_
     };
     /// The particles of block b within [begin, end) (an empty range when none).
     static std::pair<std::ptrdiff_t, std::ptrdiff_t> part(const Block& b, std::size_t begin,
@@ -161,13 +172,19 @@ class PlateLattice {
     std::vector<Block> blocks_;
     // per slot s and particle i, at s n + i: g⁰_ij, g⁰_ji, and 1 where (i, j) is a pair
     std::vector<Real> gx_, gy_, bx_, by_, valid_;
+    /// The slots F and Ḟ sum over, ascending: those where some g⁰_ij is not zero (a slot at
+    /// exactly the support radius, or in the lists' skin, has g⁰ = 0 for every particle and
+    /// adds only ±0 to F; the momentum's viscosity still reads it, at the current distance),
+    /// padded to a compiled count with slots whose g⁰ are all zero.
+    std::vector<std::size_t> gradientSlot_;
     // padded fields, at pad_ + i
     std::vector<Real> cx_, cy_, mx_, my_, vx_, vy_, rho_, p00_, p01_, p10_, p11_, mass_, vol0_;
 };
 
 template <std::size_t FixedS, bool Rates, class Sink>
 void PlateLattice::gradientsOf(bool mid, std::size_t begin, std::size_t end, Sink& sink) const {
-    const std::size_t S = FixedS > 0 ? FixedS : slotCount(), n = n_;
+    const std::size_t S = FixedS > 0 ? FixedS : gradientSlot_.size(), n = n_;
+    const std::size_t* slot = gradientSlot_.data();
     const Real* __restrict x = (mid ? mx_ : cx_).data() + pad_;
     const Real* __restrict y = (mid ? my_ : cy_).data() + pad_;
     const Real* __restrict u = vx_.data() + pad_;
@@ -175,7 +192,7 @@ void PlateLattice::gradientsOf(bool mid, std::size_t begin, std::size_t end, Sin
     const Real* __restrict gx = gx_.data();
     const Real* __restrict gy = gy_.data();
     for (const Block& blk : blocks_) {
-        const std::ptrdiff_t* offset = blk.offset.data();
+        const std::ptrdiff_t* offset = blk.gradientOffset.data();
         const auto [first, last] = part(blk, begin, end);
 #pragma omp simd
         for (std::ptrdiff_t i = first; i < last; ++i) {
@@ -186,7 +203,7 @@ void PlateLattice::gradientsOf(bool mid, std::size_t begin, std::size_t end, Sin
 #pragma GCC unroll 24
             for (std::size_t s = 0; s < S; ++s) {
                 const std::ptrdiff_t j = i + offset[s];
-                const std::size_t e = s * n + static_cast<std::size_t>(i);
+                const std::size_t e = slot[s] * n + static_cast<std::size_t>(i);
                 const Real a = gx[e], b = gy[e];
                 const Real ex = x[j] - xi, ey = y[j] - yi;
                 f00 += ex * a;

@@ -116,6 +116,9 @@ class SolidSolver {
     bool usesPlateLattice() const {
         return latticeAllowed_ && lattice_.active() && !(params_.xsph > 0.0);
     }
+    /// The plates' lattice (inactive when the solid is not made of plates or has no reference
+    /// pairs).
+    const PlateLattice& plateLattice() const { return lattice_; }
     /// Whether, on the lattice, the particles' own updates run inside its loops as well (the
     /// Hooke–Jaumann law; latticeAdvance, latticePrepare).
     bool fusesLatticeUpdates() const {

@@ -118,6 +118,25 @@ TEST(PlateLattice, BlocksAndSlots) {
     EXPECT_FALSE(lattice.active());
 }
 
+// The floe plate at h_s = dx_s: its lists reach (±2, 0) and (0, ±2), at the support radius,
+// where g⁰ is 1e-52 (q = r/h a round-off below 2), so F and Ḟ sum over 8 of the 12 slots (the
+// momentum's viscosity over all 12); the free-floe test below ties the result to the pair
+// lists'. Every slot of the gate plate (h = 1.3 dx) carries weight: it keeps its 20.
+TEST(PlateLattice, GradientSumsSkipTheSlotsWithoutWeights) {
+    const Real dx = 0.0025;
+    SolidSolver floe = solverOf(plate(1.0, 0.245, 1.3, 0.255, dx), dx);
+    floe.setPlateLattice(true);
+    floe.step(floe.stableTimeStep(), {});
+    ASSERT_TRUE(floe.usesPlateLattice());
+    EXPECT_EQ(floe.plateLattice().slotCount(), 12u);
+    EXPECT_EQ(floe.plateLattice().gradientSlotCount(), 8u);
+    SolidSolver gate = floe::test::GatePlate::swaying(SolidPairs::Reference, 0.5, 0.5);
+    gate.setPlateLattice(true);
+    gate.step(gate.stableTimeStep(), {});
+    ASSERT_TRUE(gate.usesPlateLattice());
+    EXPECT_EQ(gate.plateLattice().gradientSlotCount(), gate.plateLattice().slotCount());
+}
+
 // The same terms in another order: the motion agrees with the pair lists' to round-off over
 // 300 steps of a plate that sways, is squeezed, loaded and clamped. Seen failing (gaps of the
 // order of the motion itself) with the back weights g⁰_ji swapped for g⁰_ij.
