@@ -136,7 +136,7 @@ bool PlateLattice::build(std::span<const Vec> X, const NeighbourList& pairs,
         for (std::size_t s = 0; s < S; ++s)
             gradientSlot_.push_back(s);
     for (std::size_t k = 0; gradientSlot_.size() < G; ++k)
-        gradientSlot_.push_back(unused[k]); // zero weights: their terms are ±0
+        gradientSlot_.push_back(unused[k]); // negligible or zero weights
     for (Block& b : blocks) {
         b.gradientOffset.clear();
         for (std::size_t s : gradientSlot_)

@@ -172,10 +172,10 @@ class PlateLattice {
     std::vector<Block> blocks_;
     // per slot s and particle i, at s n + i: g⁰_ij, g⁰_ji, and 1 where (i, j) is a pair
     std::vector<Real> gx_, gy_, bx_, by_, valid_;
-    /// The slots F and Ḟ sum over, ascending: those where some g⁰_ij is not zero (a slot at
-    /// exactly the support radius, or in the lists' skin, has g⁰ = 0 for every particle and
-    /// adds only ±0 to F; the momentum's viscosity still reads it, at the current distance),
-    /// padded to a compiled count with slots whose g⁰ are all zero.
+    /// The slots F and Ḟ sum over, ascending: those where some g⁰_ij is not negligible
+    /// (kNegligibleWeight; a slot at exactly the support radius carries 1e-52, and the
+    /// momentum's viscosity still reads it, at the current distance), padded to a compiled
+    /// count with slots whose g⁰ are all negligible or zero.
     std::vector<std::size_t> gradientSlot_;
     // padded fields, at pad_ + i
     std::vector<Real> cx_, cy_, mx_, my_, vx_, vy_, rho_, p00_, p01_, p10_, p11_, mass_, vol0_;
