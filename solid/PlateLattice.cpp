@@ -130,11 +130,13 @@ bool PlateLattice::build(std::span<const Vec> X, const NeighbourList& pairs,
             G = fixed;
             break;
         }
-    if (G > S || used.empty()) G = S; // no smaller compiled count: keep every slot
-    gradientSlot_ = G == S ? std::vector<std::size_t>{} : used;
-    if (G == S)
+    if (G >= S || used.empty()) { // no smaller compiled count: every slot
+        G = S;
+        used.resize(S);
         for (std::size_t s = 0; s < S; ++s)
-            gradientSlot_.push_back(s);
+            used[s] = s;
+    }
+    gradientSlot_ = used;
     for (std::size_t k = 0; gradientSlot_.size() < G; ++k)
         gradientSlot_.push_back(unused[k]); // negligible or zero weights
     for (Block& b : blocks) {
