@@ -147,10 +147,20 @@ void solidFloeStep(benchmark::State& state) {
     const Real dt = solver.stableTimeStep();
     for (int k = 0; k < 20; ++k)
         solver.step(dt, load);
+    // A coupled fluid step's sub-steps (85 in floe_flexure) one by one, each step() its own
+    // parallel region, or in one call of steps(), one region for them all.
+    const int batch = static_cast<int>(state.range(2));
+    const bool oneRegion = state.range(3) != 0;
+    HeldForce held(load);
     long steps = 0;
     for (auto _ : state) {
-        solver.step(dt, load);
-        ++steps;
+        if (oneRegion) {
+            solver.steps(batch, dt, held);
+        } else {
+            for (int k = 0; k < batch; ++k)
+                solver.step(dt, load);
+        }
+        steps += batch;
     }
     const auto np = static_cast<double>(solver.particles().size());
     state.SetItemsProcessed(static_cast<long>(np) * steps);
@@ -210,8 +220,18 @@ BENCHMARK(solidGateStep)
     ->UseRealTime();
 
 BENCHMARK(solidFloeStep)
-    ->ArgsProduct({{1, 2}, {0, 1}})
-    ->ArgNames({"threads", "lattice"})
+    ->ArgsProduct({{1, 2}, {0, 1}, {1}, {0}})
+    ->ArgNames({"threads", "lattice", "batch", "one_region"})
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// floe_flexure's 85 sub-steps per fluid step, in one region each or one region for all.
+BENCHMARK(solidFloeStep)
+    ->Name("solidFloeSubSteps")
+    ->ArgsProduct({{2}, {1}, {85}, {0, 1}})
+    ->ArgNames({"threads", "lattice", "batch", "one_region"})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(2.0)
     ->MeasureProcessCPUTime()

@@ -3,6 +3,7 @@ add_library(floesph_coupling
   InterfaceGeometry.cpp
   SchemeTable.cpp
   SubCycle.cpp
+  SubStepLoads.cpp
   schemes/Amini2011.cpp
   schemes/Antoci2007.cpp
   schemes/FluidSampling.cpp

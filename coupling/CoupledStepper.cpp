@@ -223,92 +223,6 @@ void CoupledStepper::interfaceSprings(CoupledStepReport& r) {
     if (need > r.subSteps) r.subSteps = static_cast<int>(std::min<Real>(std::ceil(need), 1e6));
 }
 
-template <bool External, bool Springs>
-void CoupledStepper::subSteps(Real t0, Real dts, CoupledStepReport& r) {
-    // The sub-steps with external loads and/or interface springs. One pass before each
-    // sub-step (its loads, and the positions it starts from) and one after (the work), per
-    // particle accumulators where no order is fixed by earlier results: the loads' sums and
-    // work are summed in particle order per sub-step as before the springs existed (bit for
-    // bit), the springs' once per fluid step.
-    const SolidParticles& s = solid_.particles();
-    const std::size_t n = s.size();
-    totalForce_.resize(n);
-    subStart_.resize(n);
-    if (Springs) {
-        springForce_.resize(n);
-        springSum_.assign(n, Vec::Zero());
-        springWork_.assign(n, 0.0);
-    }
-    // Without the springs only the loaded particles' force changes from one sub-step to the
-    // next (a mooring line holds a few particles of 1600): the others keep load + (+0), which
-    // is what the pass over all particles gave them, and their +0 terms left the sums of the
-    // external force and its work unchanged (a sum that starts at +0 never becomes −0). So the
-    // passes in a sub-step run over the loaded particles only, bit for bit as over all, while
-    // the solid's other threads do not wait on a serial pass over n.
-    const std::span<const Index> loaded =
-        External ? external_->particles() : std::span<const Index>{};
-    if constexpr (!Springs)
-        for (std::size_t i = 0; i < n; ++i)
-            totalForce_[i] = load_[i] + Vec::Zero();
-    for (int k = 0; k < r.subSteps; ++k) {
-        if (External) external_->evaluateLoaded(t0 + k * dts, s, externalForce_);
-        if constexpr (Springs) {
-            // The springs act on the solid's departure from the path the dummy layer was given
-            // in this fluid step (x0 + t v_layer; v_layer is meanVelocity_, renewed only after
-            // the sub-steps), which the water has not yet answered.
-            const Real t = k * dts;
-            for (std::size_t i = 0; i < n; ++i) {
-                Vec f = load_[i];
-                if (External) {
-                    f += externalForce_[i];
-                    r.externalOnSolid += externalForce_[i];
-                }
-                const Vec spring = -springK_[i] * (s.position[i] - x0_[i] - t * meanVelocity_[i]);
-                springForce_[i] = spring;
-                springSum_[i] += spring;
-                f += spring;
-                totalForce_[i] = f;
-                subStart_[i] = s.position[i];
-            }
-        } else {
-            for (const Index li : loaded) {
-                const auto i = static_cast<std::size_t>(li);
-                totalForce_[i] = load_[i] + externalForce_[i];
-                r.externalOnSolid += externalForce_[i];
-                subStart_[i] = s.position[i];
-            }
-        }
-        solid_.step(dts, totalForce_);
-        if constexpr (Springs) {
-            for (std::size_t i = 0; i < n; ++i) {
-                if (s.clamped[i]) continue;
-                const Vec dx = s.position[i] - subStart_[i];
-                if (External) r.workExternal += externalForce_[i].dot(dx);
-                springWork_[i] += springForce_[i].dot(dx);
-            }
-        } else {
-            for (const Index li : loaded) {
-                const auto i = static_cast<std::size_t>(li);
-                if (!s.clamped[i])
-                    r.workExternal += externalForce_[i].dot(s.position[i] - subStart_[i]);
-            }
-        }
-    }
-    const Real count = static_cast<Real>(r.subSteps);
-    if (External) r.externalOnSolid /= count;
-    if (Springs) {
-        for (std::size_t i = 0; i < n; ++i) {
-            r.springOnSolid += springSum_[i];
-            r.workOnSolid += springWork_[i];
-        }
-        r.springOnSolid /= count;
-        // The springs are the water's answer felt a step early, on the solid only: they count
-        // in the interface's momentum imbalance (their net impulse over a run is small,
-        // docs/PERFORMANCE.md, but not zero) unless their reaction reaches the water.
-        r.momentumImbalance = (r.loadOnSolid + r.springOnSolid + r.loadOnFluid).norm() * r.dt;
-    }
-}
-
 void CoupledStepper::springReaction(Real dts, CoupledStepReport& r) {
     // The water receives −J_i, the springs' impulse on solid particle i over the step, in the
     // kernel shares that made k_i: the springs become a pair force between i and the water
@@ -325,7 +239,7 @@ void CoupledStepper::springReaction(Real dts, CoupledStepReport& r) {
     const std::size_t n = solid_.particles().size();
     for (std::size_t i = 0; i < n; ++i) {
         if (springK_[i] == 0.0) continue;
-        const Vec impulse = -dts * springSum_[i];
+        const Vec impulse = -dts * subLoads_.springSum()[i];
         for (std::size_t e = reactionStart_[i]; e < reactionStart_[i + 1]; ++e) {
             const Index j = resorted ? fluidIndexOfId_[static_cast<std::size_t>(reactionId_[e])]
                                      : reactionIndex_[e];
@@ -346,15 +260,25 @@ void CoupledStepper::advanceSolid(Real t0, Real dt, CoupledStepReport& r) {
     const Real dts = dt / r.subSteps;
     const bool external = external_ && !external_->empty();
     const bool springs = stiffness_ > 0.0;
-    if (!external && !springs) {
-        for (int k = 0; k < r.subSteps; ++k)
-            solid_.step(dts, load_);
-    } else if (!springs) {
-        subSteps<true, false>(t0, dts, r);
-    } else if (external) {
-        subSteps<true, true>(t0, dts, r);
-    } else {
-        subSteps<false, true>(t0, dts, r);
+    SubStepLoads::Springs path;
+    if (springs) path = {springK_, x0_, meanVelocity_};
+    subLoads_.begin(s, r.subSteps, t0, dts, load_, external_, path);
+    solid_.steps(r.subSteps, dts, subLoads_);
+    const Real count = static_cast<Real>(r.subSteps);
+    if (external) {
+        r.externalOnSolid = subLoads_.externalSum() / count;
+        r.workExternal = subLoads_.externalWork();
+    }
+    if (springs) {
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            r.springOnSolid += subLoads_.springSum()[i];
+            r.workOnSolid += subLoads_.springWork()[i];
+        }
+        r.springOnSolid /= count;
+        // The springs are the water's answer felt a step early, on the solid only: they count
+        // in the interface's momentum imbalance (their net impulse over a run is small,
+        // docs/PERFORMANCE.md, but not zero) unless their reaction reaches the water.
+        r.momentumImbalance = (r.loadOnSolid + r.springOnSolid + r.loadOnFluid).norm() * r.dt;
     }
     for (std::size_t i = 0; i < s.size(); ++i) {
         meanVelocity_[i] = (s.position[i] - x0_[i]) / dt;

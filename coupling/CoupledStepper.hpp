@@ -28,6 +28,7 @@
 #include "coupling/InterfaceGeometry.hpp"
 #include "coupling/InterfaceScheme.hpp"
 #include "coupling/SubCycle.hpp"
+#include "coupling/SubStepLoads.hpp"
 #include "fluid/FluidSolver.hpp"
 #include "solid/ExternalLoad.hpp"
 #include "solid/SolidBody.hpp"
@@ -145,8 +146,6 @@ class CoupledStepper {
     InterfaceState state(Real dt) const;
     /// The solid over one fluid step of length dt from t0, in r.subSteps sub-steps.
     void advanceSolid(Real t0, Real dt, CoupledStepReport& r);
-    /// advanceSolid's sub-steps with external loads and/or springs.
-    template <bool External, bool Springs> void subSteps(Real t0, Real dts, CoupledStepReport& r);
     /// k_i of setInterfaceStiffness for this step (lists fresh, before the fluid step); raises
     /// r.subSteps if the springs need it.
     void interfaceSprings(CoupledStepReport& r);
@@ -172,9 +171,6 @@ class CoupledStepper {
     Real massPerArea_ = 0.0;      ///< m_s, the lightest body's mass per unit interface area
     Real stiffness_ = 0.0;        ///< β of setInterfaceStiffness (0: off)
     Field<Real> springK_;         ///< k_i of this step (setInterfaceStiffness)
-    Field<Vec> springForce_;      ///< the springs' force in one sub-step
-    Field<Vec> springSum_;        ///< per particle: Σ over the sub-steps of the springs' force
-    Field<Real> springWork_;      ///< per particle: the springs' work over the sub-steps
     bool springReaction_ = false; ///< setSpringReaction
     /// The springs' reaction targets, per solid particle i the entries
     /// [reactionStart_[i], reactionStart_[i+1]): fluid index and original id at the step's
@@ -190,9 +186,7 @@ class CoupledStepper {
     Field<Vec> extra_;
     Field<Vec> x0_, v0_;
     ExternalLoads* external_ = nullptr;
-    Field<Vec> externalForce_; ///< the external loads of one sub-step
-    Field<Vec> totalForce_;    ///< interface + external load of one sub-step
-    Field<Vec> subStart_;      ///< positions at the start of a sub-step (external work)
+    SubStepLoads subLoads_; ///< the solid's force in each sub-step
     double solidSeconds_ = 0.0;
     double interfaceSeconds_ = 0.0;
 };

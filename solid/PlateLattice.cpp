@@ -145,21 +145,21 @@ bool PlateLattice::build(std::span<const Vec> X, const NeighbourList& pairs,
             b.gradientOffset.push_back(b.offset[s]);
     }
     blocks_ = std::move(blocks);
-    for (std::vector<Real>* f :
-         {&cx_, &cy_, &mx_, &my_, &vx_, &vy_, &rho_, &p00_, &p01_, &p10_, &p11_, &mass_, &vol0_})
+    for (std::vector<Real>* f : {&cx_, &cy_, &mx_, &my_, &vx_[0], &vy_[0], &vx_[1], &vy_[1], &rho_,
+                                 &p00_, &p01_, &p10_, &p11_, &mass_, &vol0_})
         f->assign(n + 2 * pad, 0.0);
     return true;
 }
 
 template <std::size_t FixedS>
 void PlateLattice::momentumOf(const WendlandC2& kernel, const LatticeViscosity& viscosity,
-                              std::span<Vec> acceleration, std::size_t begin,
+                              std::span<Vec> acceleration, int slot, std::size_t begin,
                               std::size_t end) const {
     const std::size_t S = FixedS > 0 ? FixedS : slotCount(), n = n_;
     const Real* __restrict x = cx_.data() + pad_;
     const Real* __restrict y = cy_.data() + pad_;
-    const Real* __restrict u = vx_.data() + pad_;
-    const Real* __restrict w = vy_.data() + pad_;
+    const Real* __restrict u = vx_[slot].data() + pad_;
+    const Real* __restrict w = vy_[slot].data() + pad_;
     const Real* __restrict rho = rho_.data() + pad_;
     const Real* __restrict m = mass_.data() + pad_;
     const Real* __restrict V0 = vol0_.data() + pad_;
@@ -213,7 +213,7 @@ void PlateLattice::momentumOf(const WendlandC2& kernel, const LatticeViscosity& 
 
 void PlateLattice::deformation(std::span<Mat> F, std::size_t begin, std::size_t end) const {
     Mat* __restrict out = F.data();
-    forEachGradient<false>(false, begin, end, [out](std::size_t i, const LatticeGradients& g) {
+    forEachGradient<false>(false, 0, begin, end, [out](std::size_t i, const LatticeGradients& g) {
         Mat& Fi = out[i];
         Fi(0, 0) = g.f00;
         Fi(0, 1) = g.f01;
@@ -222,28 +222,30 @@ void PlateLattice::deformation(std::span<Mat> F, std::size_t begin, std::size_t 
     });
 }
 
-void PlateLattice::rates(std::span<Mat> Fdot, std::span<Mat> F, std::size_t begin,
+void PlateLattice::rates(std::span<Mat> Fdot, std::span<Mat> F, int slot, std::size_t begin,
                          std::size_t end) const {
     Mat* __restrict outF = F.data();
     Mat* __restrict outD = Fdot.data();
-    forEachGradient<true>(true, begin, end, [outF, outD](std::size_t i, const LatticeGradients& g) {
-        Mat& Fi = outF[i];
-        Fi(0, 0) = g.f00;
-        Fi(0, 1) = g.f01;
-        Fi(1, 0) = g.f10;
-        Fi(1, 1) = g.f11;
-        Mat& Di = outD[i];
-        Di(0, 0) = g.d00;
-        Di(0, 1) = g.d01;
-        Di(1, 0) = g.d10;
-        Di(1, 1) = g.d11;
-    });
+    forEachGradient<true>(true, slot, begin, end,
+                          [outF, outD](std::size_t i, const LatticeGradients& g) {
+                              Mat& Fi = outF[i];
+                              Fi(0, 0) = g.f00;
+                              Fi(0, 1) = g.f01;
+                              Fi(1, 0) = g.f10;
+                              Fi(1, 1) = g.f11;
+                              Mat& Di = outD[i];
+                              Di(0, 0) = g.d00;
+                              Di(0, 1) = g.d01;
+                              Di(1, 0) = g.d10;
+                              Di(1, 1) = g.d11;
+                          });
 }
 
 void PlateLattice::momentum(const WendlandC2& kernel, const LatticeViscosity& viscosity,
-                            std::span<Vec> acceleration, std::size_t begin, std::size_t end) const {
+                            std::span<Vec> acceleration, int slot, std::size_t begin,
+                            std::size_t end) const {
     withSlotCount([&](auto S) {
-        momentumOf<decltype(S)::value>(kernel, viscosity, acceleration, begin, end);
+        momentumOf<decltype(S)::value>(kernel, viscosity, acceleration, slot, begin, end);
     });
 }
 

@@ -66,10 +66,13 @@ class PlateLattice {
         mx_[pad_ + i] = x[0];
         my_[pad_ + i] = x[1];
     }
-    /// v^{n+½}: the drift's velocities and those of the momentum sum's viscosity.
-    void setVelocity(std::size_t i, const Vec& v) {
-        vx_[pad_ + i] = v[0];
-        vy_[pad_ + i] = v[1];
+    /// v^{n+½}: the drift's velocities and those of the momentum sum's viscosity, in one of
+    /// two slots (0 or 1). The solid's steps alternate between them, so that a step's opening
+    /// kick may write its velocities while another thread's momentum sum of the step before
+    /// still reads the other slot (SolidSolver::steps: no barrier between the steps).
+    void setVelocity(std::size_t i, const Vec& v, int slot) {
+        vx_[slot][pad_ + i] = v[0];
+        vy_[slot][pad_ + i] = v[1];
     }
     void setDensity(std::size_t i, Real rho) { rho_[pad_ + i] = rho; }
     /// P_i, the first Piola–Kirchhoff stress.
@@ -101,24 +104,28 @@ class PlateLattice {
     // barrier at the end: a loop that reads other particles' results must wait for them.
     /// F_i = Σ_j (x_j − x_i) ⊗ g⁰_ij at the positions of setPosition.
     void deformation(std::span<Mat> F, std::size_t begin, std::size_t end) const;
-    /// Ḟ_i = Σ_j (v_j − v_i) ⊗ g⁰_ij and F_i at the mid-step positions (setMidPosition).
-    void rates(std::span<Mat> Fdot, std::span<Mat> F, std::size_t begin, std::size_t end) const;
+    /// Ḟ_i = Σ_j (v_j − v_i) ⊗ g⁰_ij (the velocities of `slot`) and F_i at the mid-step
+    /// positions (setMidPosition).
+    void rates(std::span<Mat> Fdot, std::span<Mat> F, int slot, std::size_t begin,
+               std::size_t end) const;
     /// The same sums handed to `sink` instead of stored: for each particle i of [begin, end),
     /// sink(i, F_i, Ḟ_i) with the matrices as LatticeGradients (Ḟ zero without Rates; F at the
-    /// mid-step positions when `mid`). The sink runs inside the vectorised loop over particles,
-    /// so what the particle does next (SolidSolver's stress update) costs no stores and loads
-    /// of F and Ḟ; it must write particle i's own fields only.
+    /// mid-step positions when `mid`; Ḟ from the velocities of `slot`). The sink runs inside the
+    /// vectorised loop over particles, so what the particle does next (SolidSolver's stress update)
+    /// costs no stores and loads of F and Ḟ; it must write particle i's own fields only.
     template <bool Rates, class Sink>
-    void forEachGradient(bool mid, std::size_t begin, std::size_t end, Sink&& sink) const {
+    void forEachGradient(bool mid, int slot, std::size_t begin, std::size_t end,
+                         Sink&& sink) const {
         withFixedCount(gradientSlot_.size(), [&](auto fixed) {
-            gradientsOf<decltype(fixed)::value, Rates>(mid, begin, end, sink);
+            gradientsOf<decltype(fixed)::value, Rates>(mid, slot, begin, end, sink);
         });
     }
     /// The total-Lagrangian momentum with the viscosity of every approaching pair (the terms of
     /// SolidSolver::internalAcceleration with the reference pairs and no artificial stress):
-    ///   a_i = Σ_j m_j (−Π_ij ∇_i W_ij) + (1/m_i) Σ_j (V⁰_i P_i g⁰_ij − V⁰_j P_j g⁰_ji).
+    ///   a_i = Σ_j m_j (−Π_ij ∇_i W_ij) + (1/m_i) Σ_j (V⁰_i P_i g⁰_ij − V⁰_j P_j g⁰_ji),
+    /// the viscosity with the velocities of `slot`.
     void momentum(const WendlandC2& kernel, const LatticeViscosity& viscosity,
-                  std::span<Vec> acceleration, std::size_t begin, std::size_t end) const;
+                  std::span<Vec> acceleration, int slot, std::size_t begin, std::size_t end) const;
 
   private:
     /// Slot counts with kernels compiled for that count (the others run unvectorised).
@@ -130,10 +137,12 @@ class PlateLattice {
     /// F_i at the end-of-step (`mid` false) or mid-step positions, and with Rates Ḟ_i too,
     /// handed to sink (forEachGradient).
     template <std::size_t FixedS, bool Rates, class Sink>
-    void gradientsOf(bool mid, std::size_t begin, std::size_t end, Sink& sink) const;
+    void gradientsOf(bool mid, int velocitySlot, std::size_t begin, std::size_t end,
+                     Sink& sink) const;
     template <std::size_t FixedS>
     void momentumOf(const WendlandC2& kernel, const LatticeViscosity& viscosity,
-                    std::span<Vec> acceleration, std::size_t begin, std::size_t end) const;
+                    std::span<Vec> acceleration, int slot, std::size_t begin,
+                    std::size_t end) const;
     /// kernel(std::integral_constant<std::size_t, S>) with this lattice's slot count S when it
     /// is one of kFixedSlots, else with 0 (the count read at run time).
     template <class Kernel> void withSlotCount(Kernel&& kernel) const {
@@ -178,17 +187,19 @@ class PlateLattice {
     /// count with slots whose g⁰ are all negligible or zero.
     std::vector<std::size_t> gradientSlot_;
     // padded fields, at pad_ + i
-    std::vector<Real> cx_, cy_, mx_, my_, vx_, vy_, rho_, p00_, p01_, p10_, p11_, mass_, vol0_;
+    std::vector<Real> cx_, cy_, mx_, my_, rho_, p00_, p01_, p10_, p11_, mass_, vol0_;
+    std::vector<Real> vx_[2], vy_[2]; ///< by velocity slot (setVelocity)
 };
 
 template <std::size_t FixedS, bool Rates, class Sink>
-void PlateLattice::gradientsOf(bool mid, std::size_t begin, std::size_t end, Sink& sink) const {
+void PlateLattice::gradientsOf(bool mid, int velocitySlot, std::size_t begin, std::size_t end,
+                               Sink& sink) const {
     const std::size_t S = FixedS > 0 ? FixedS : gradientSlot_.size(), n = n_;
     const std::size_t* slot = gradientSlot_.data();
     const Real* __restrict x = (mid ? mx_ : cx_).data() + pad_;
     const Real* __restrict y = (mid ? my_ : cy_).data() + pad_;
-    const Real* __restrict u = vx_.data() + pad_;
-    const Real* __restrict w = vy_.data() + pad_;
+    const Real* __restrict u = vx_[velocitySlot].data() + pad_;
+    const Real* __restrict w = vy_[velocitySlot].data() + pad_;
     const Real* __restrict gx = gx_.data();
     const Real* __restrict gy = gy_.data();
     for (const Block& blk : blocks_) {

@@ -15,11 +15,11 @@
 namespace floe {
 
 namespace {
-// Below this many particles a step runs on one thread. A step has one parallel region with
-// four barriers; a barrier costs about a microsecond while the threads spin, but tens when they
-// sleep (OMP_WAIT_POLICY=PASSIVE, or cores shared with other jobs), against roughly 0.4 µs of
-// work per particle and step on one thread: below about 500 particles a second thread cannot
-// win back what its barriers cost.
+// Below this many particles a step runs on one thread. A step waits at three barriers on the
+// lattice (more off it, and the fork and join of its region when it runs alone); a barrier costs
+// about a microsecond while the threads spin, but tens when they sleep (OMP_WAIT_POLICY=PASSIVE, or
+// cores shared with other jobs), against roughly 0.4 µs of work per particle and step on one
+// thread: below about 500 particles a second thread cannot win back what its barriers cost.
 constexpr std::size_t kParallelMin = 512;
 
 Real chooseSoundSpeed(const ElasticMaterial& m, SoundSpeed choice) {
@@ -375,7 +375,8 @@ void SolidSolver::foldLargest(Real& shared, Real mine) {
     shared = std::max(shared, mine);
 }
 
-void SolidSolver::computeAcceleration(bool rebuild, std::size_t mineBegin, std::size_t mineEnd) {
+void SolidSolver::computeAcceleration(bool rebuild, int slot, std::size_t mineBegin,
+                                      std::size_t mineEnd) {
     // Updated Lagrangian: neighbours are those of the current configuration, rebuilt every step
     // (or, with a skin, when a particle has moved half of it). Each thread builds the lists of
     // its own particles, which are all it reads until the barrier after the next loop.
@@ -387,7 +388,7 @@ void SolidSolver::computeAcceleration(bool rebuild, std::size_t mineBegin, std::
         // the momentum sum reads the neighbours' ρ and P
 #pragma omp barrier
         lattice_.momentum(kernel_, LatticeViscosity{params_.alpha, params_.beta, c_}, accInternal_,
-                          mineBegin, mineEnd);
+                          slot, mineBegin, mineEnd);
         return;
     }
     // The lattice's sums write F and a of this thread's particles only, which the loops after
@@ -398,7 +399,7 @@ void SolidSolver::computeAcceleration(bool rebuild, std::size_t mineBegin, std::
         prepareParticle(i);
     if (lattice) {
         lattice_.momentum(kernel_, LatticeViscosity{params_.alpha, params_.beta, c_}, accInternal_,
-                          mineBegin, mineEnd);
+                          slot, mineBegin, mineEnd);
         return;
     }
     if (viscousByPairs()) viscousPairPass();
@@ -564,179 +565,252 @@ void SolidSolver::advanceParticle(std::size_t i, Real dt, bool latticeRates) {
 }
 
 void SolidSolver::step(Real dt, std::span<const Vec> externalForce) {
+    HeldForce held(externalForce);
+    steps(1, dt, held);
+}
+
+int SolidSolver::runLength(int remaining) const {
+    // Adaptive: the team chooseTeam() just chose stays until the next probe, and a probe's
+    // block is its own run, so that a run's timeStep() calls never change the choice within it.
+    const bool adaptive = threadPolicy_ == ThreadPolicy::Adaptive && p_.size() >= kParallelMin &&
+                          omp_get_max_threads() > 1;
+    if (!adaptive) return remaining;
+    const long long left = probeLeft_ > 0 ? probeLeft_ : std::max(1LL, nextProbe_ - steps_);
+    return static_cast<int>(std::min<long long>(remaining, left));
+}
+
+void SolidSolver::steps(int count, Real dt, SolidStepLoads& loads) {
     if (!(dt > 0.0) || !std::isfinite(dt))
         throw InputError("solid solver: time step dt = " + std::to_string(dt) +
                          " s; it must be positive");
-    if (!externalForce.empty() && externalForce.size() != p_.size())
-        throw InputError("solid solver: external force has " +
-                         std::to_string(externalForce.size()) + " entries for " +
-                         std::to_string(p_.size()) + " particles");
+    if (count < 0)
+        throw InputError("solid solver: " + std::to_string(count) + " steps; at least 0");
+    const std::span<const Vec> first = count > 0 ? loads.force(0) : std::span<const Vec>{};
+    if (!first.empty() && first.size() != p_.size())
+        throw InputError("solid solver: external force has " + std::to_string(first.size()) +
+                         " entries for " + std::to_string(p_.size()) + " particles");
     const std::size_t n = p_.size();
-    const int team = chooseTeam();
-    lastTeam_ = team;
-    if (team > 1) ++teamSteps_;
-    list_.prepare(team, n);
-    const double start = omp_get_wtime();
-    const bool timed = ratesValid_; // not the step that also makes the first evaluation
-    if (!ratesValid_) {
-        for (std::size_t i = 0; i < n; ++i)
-            if (p_.clamped[i]) p_.velocity[i].setZero();
-        laggedVelocity_.assign(p_.velocity.begin(), p_.velocity.end());
-        syncLattice();
-        if (!referencePairs()) grid_.build(p_.position, listRadius());
-        computeAcceleration(!referencePairs(), 0, n); // on one thread, once
-        ratesValid_ = true;
+    // The first step ever also makes the first evaluation: not timed (ThreadPolicy).
+    bool untimedFirst = !ratesValid_;
+    for (int done = 0; done < count;) {
+        const int team = chooseTeam();
+        const int end = done + runLength(count - done);
+        lastTeam_ = team;
+        if (team > 1) teamSteps_ += end - done;
+        list_.prepare(team, n);
+        if (!ratesValid_) {
+            for (std::size_t i = 0; i < n; ++i)
+                if (p_.clamped[i]) p_.velocity[i].setZero();
+            laggedVelocity_.assign(p_.velocity.begin(), p_.velocity.end());
+            syncLattice();
+            if (!referencePairs()) grid_.build(p_.position, listRadius());
+            computeAcceleration(!referencePairs(), 0, 0, n); // on one thread, once (both slots)
+            ratesValid_ = true;
+        }
+        badParticle_ = n;
+        badKick_ = n;
+        gridError_ = nullptr;
+        plainState_ = true;
+        RegionShared shared;
+        shared.stamp = omp_get_wtime();
+        shared.untimed = untimedFirst ? done : -1;
+        shared.team = team;
+        shared.slotBase = steps_ - done;
+#pragma omp parallel num_threads(team)
+        {
+            // This thread's particles, [mine.begin, mine.end): schedule(static) without a chunk
+            // size gives a thread one contiguous chunk, the same in every such loop over n, so
+            // the steps' loops run over that chunk (on the lattice, vectorised) as an
+            // `omp for` would.
+            StepChunk mine{n, 0, false};
+#pragma omp for schedule(static) nowait
+            for (std::size_t i = 0; i < n; ++i) {
+                if (mine.begin == n) mine.begin = i;
+                mine.end = i + 1;
+            }
+            if (mine.begin == n) mine.begin = mine.end = 0; // no particles for this thread
+            for (int k = done; k < end; ++k)
+                if (!stepInRegion(k, dt, loads, mine, shared)) break;
+        }
+        untimedFirst = false;
+        badParticle_ = std::min(badParticle_, badKick_);
+        if (badParticle_ == n && gridError_) std::rethrow_exception(gridError_);
+        throwIfBad();
+        done = end;
     }
+}
+
+bool SolidSolver::stepInRegion(int k, Real dt, SolidStepLoads& loads, StepChunk& mine,
+                               RegionShared& shared) {
+    // One step inside steps()'s region, on every thread; false (on every thread alike) when the
+    // watchdog or the grid stopped the run. Its loops are all schedule(static) over the n
+    // particles, so a thread gets the same particles in each; where a loop reads only what its
+    // own particles' earlier loops wrote, it follows without a barrier (nowait). From one step
+    // to the next nothing waits: the closing kick and the next step's opening kick are both on
+    // the thread's own particles, and the shared flags are reset where no thread reads them.
+    const std::size_t n = p_.size();
+    const std::span<const Vec> externalForce = loads.force(k);
     const Real halfDt = 0.5 * dt;
-    badParticle_ = n;
-    gridError_ = nullptr;
-    plainState_ = true;
     // Verlet lists: rebuilt when a particle has moved half the skin from where they were
     // built; two particles then cannot have closed in from beyond the list radius to within
     // the support 2h.
     const bool verlet = !referencePairs() && params_.neighbourSkin > 0.0;
     const Real halfSkin = 0.5 * params_.neighbourSkin * kernel_.support();
     const Real moveLimit2 = halfSkin * halfSkin;
-    // shared by the region's threads: the largest squared displacement from where the lists were
-    // built of the mid-step and of the end-of-step positions
-    Real movedMid2 = 0.0, movedEnd2 = 0.0;
+    // the largest squared displacement from where the lists were built of the mid-step and of
+    // the end-of-step positions, folded by all threads: this step's slot (the master resets
+    // the other one for the next step while this one is still read)
+    Real& movedMid2 = shared.movedMid2[k & 1];
+    Real& movedEnd2 = shared.movedEnd2[k & 1];
     const bool lattice = usesPlateLattice();
     const bool fusedUpdates = fusesLatticeUpdates();
-    // One parallel region per step. Its loops are all schedule(static) over the n particles,
-    // so a thread gets the same particles in each; where a loop reads only what its own
-    // particles' earlier loops wrote, it follows without a barrier (nowait).
-#pragma omp parallel num_threads(team)
-    {
-        // 1. Kick; the mid-step positions and the volumes the drift reads. First this thread's
-        // particles, [mineBegin, mineEnd): schedule(static) without a chunk size gives a thread
-        // one contiguous chunk, the same in every such loop over n, so the loops below run over
-        // that chunk (on the lattice, vectorised: latticeKick) as an `omp for` would.
-        bool plain = true;
-        Real moved2 = 0.0;
-        std::size_t mineBegin = n, mineEnd = 0;
-#pragma omp for schedule(static) nowait
-        for (std::size_t i = 0; i < n; ++i) {
-            if (mineBegin == n) mineBegin = i;
-            mineEnd = i + 1;
-        }
-        if (fusedUpdates)
-            plain = latticeKick<true>(halfDt, externalForce, mineBegin, mineEnd);
-        else
-            for (std::size_t i = mineBegin; i < mineEnd; ++i) {
-                kickParticle(i, halfDt, externalForce);
-                midPosition_[i] = p_.position[i] + halfDt * p_.velocity[i];
-                volume_[i] = p_.mass[i] / p_.density[i];
-                laggedVelocity_[i] = p_.velocity[i];
-                if (lattice) {
-                    lattice_.setMidPosition(i, midPosition_[i]);
-                    lattice_.setVelocity(i, p_.velocity[i]);
-                }
-                plain = plain && plainVelocityAndVolume(p_.velocity[i], volume_[i]);
-                if (verlet)
-                    moved2 = std::max(moved2, (midPosition_[i] - listPosition_[i]).squaredNorm());
+    const std::size_t mineBegin = mine.begin, mineEnd = mine.end;
+    // The lattice's velocity slot of this step (PlateLattice::setVelocity): the steps alternate.
+    const int slot = static_cast<int>((shared.slotBase + k) & 1);
+    // 1. Kick; the mid-step positions and the volumes the drift reads. A thread whose particles
+    // failed the last step's closing kick leaves them as the watchdog found them (all threads
+    // learn of it after the barrier below).
+    bool plain = true;
+    Real moved2 = 0.0;
+    if (mine.failed) {
+    } else if (fusedUpdates) {
+        plain = latticeKick<true>(halfDt, externalForce, slot, mineBegin, mineEnd);
+    } else {
+        for (std::size_t i = mineBegin; i < mineEnd; ++i) {
+            kickParticle(i, halfDt, externalForce);
+            midPosition_[i] = p_.position[i] + halfDt * p_.velocity[i];
+            volume_[i] = p_.mass[i] / p_.density[i];
+            laggedVelocity_[i] = p_.velocity[i];
+            if (lattice) {
+                lattice_.setMidPosition(i, midPosition_[i]);
+                lattice_.setVelocity(i, p_.velocity[i], slot);
             }
-        if (!plain) {
-#pragma omp atomic write
-            plainState_ = false;
-        }
-        if (verlet) foldLargest(movedMid2, moved2);
-#pragma omp barrier
-        // A Verlet list must hold every pair within 2h at the mid-step positions the drift
-        // reads (NaN compares false: a bad state is left to the watchdog below).
-        if (verlet && movedMid2 > moveLimit2) {
-#pragma omp single
-            {
-                try {
-                    grid_.build(midPosition_, listRadius());
-                } catch (...) {
-                    gridError_ = std::current_exception();
-                }
-            }
-            if (!gridError_) buildList(midPosition_);
-        }
-        // 2. Drift: rates at the mid-step state, then the update (which writes nothing the
-        // rates of other particles read: they read the mid-step positions and the volumes).
-        // Without XSPH (ε̄ = 0) the XSPH sum only multiplies 0; it is skipped when that cannot
-        // show: in a plain state the sum is finite, so 0 × sum = ±0, and v + (±0) = v for a
-        // velocity component that is not −0.
-        // On the lattice (no XSPH), the sums Ḟ and F, then L = Ḟ F⁻¹ in the update; a state
-        // that is not plain takes the pair lists' path, as it would without the lattice.
-        const bool latticeRates = lattice && plainState_;
-        const bool fused = latticeRates && fusedUpdates;
-        if (fused) {
-            latticeAdvance(dt, mineBegin, mineEnd);
-        } else if (latticeRates) {
-            lattice_.rates(gradient_, midDeformation_, mineBegin, mineEnd);
-        } else if (params_.xsph > 0.0 || !plainState_) {
-#pragma omp for schedule(static) nowait
-            for (std::size_t i = 0; i < n; ++i)
-                driftRates<true>(i);
-        } else {
-#pragma omp for schedule(static) nowait
-            for (std::size_t i = 0; i < n; ++i)
-                driftRates<false>(i);
-        }
-        std::size_t first = n;
-        moved2 = 0.0;
-        if (fused) {
-            first = firstBad(mineBegin, mineEnd); // latticeAdvance did the update
-        } else {
-            // (`fused` is the same on every thread, so all or none meet this work-sharing loop)
-#pragma omp for schedule(static) nowait
-            for (std::size_t i = 0; i < n; ++i) {
-                advanceParticle(i, dt, latticeRates);
-                if (lattice) lattice_.setPosition(i, p_.position[i]);
-                if (first == n && !particleOk(i)) first = i;
-                if (verlet)
-                    moved2 = std::max(moved2, (p_.position[i] - listPosition_[i]).squaredNorm());
-            }
-        }
-        reportBad(first);
-        if (verlet) foldLargest(movedEnd2, moved2);
-#pragma omp barrier
-            // After the barrier every thread reads the same shared flags, so each takes the same
-            // branches below and meets the same work-sharing constructs. No other thread reads the
-            // clock within the step: the master advances it without a barrier.
-#pragma omp master
-        {
-            time_ += dt;
-            ++steps_;
-        }
-        const bool rebuild = !referencePairs() && (!verlet || !(movedEnd2 <= moveLimit2));
-        // The check comes before the neighbour search sees a bad position; the grid is one
-        // O(n) counting sort, and throws for a runaway particle (rethrown after the region).
-        // Without a rebuild (the reference pairs) there is nothing to wait for here.
-        if (badParticle_ == n && !gridError_ && rebuild) {
-#pragma omp single
-            {
-                try {
-                    grid_.build(p_.position, listRadius());
-                } catch (...) {
-                    gridError_ = std::current_exception();
-                }
-            }
-        }
-        if (badParticle_ == n && !gridError_) {
-            // 3. Rebuild (with a skin, when needed) and a^{n+1} (which reads laggedVelocity_,
-            // so that the kick may change the velocities while other threads still sum),
-            // 4. kick, check.
-            computeAcceleration(rebuild, mineBegin, mineEnd);
-            first = n;
-            if (fusedUpdates) {
-                latticeKick<false>(halfDt, externalForce, mineBegin, mineEnd);
-                first = firstBad(mineBegin, mineEnd);
-            } else {
-                for (std::size_t i = mineBegin; i < mineEnd; ++i) {
-                    kickParticle(i, halfDt, externalForce);
-                    if (first == n && !particleOk(i)) first = i;
-                }
-            }
-            reportBad(first);
+            plain = plain && plainVelocityAndVolume(p_.velocity[i], volume_[i]);
+            if (verlet)
+                moved2 = std::max(moved2, (midPosition_[i] - listPosition_[i]).squaredNorm());
         }
     }
-    if (badParticle_ == n && gridError_) std::rethrow_exception(gridError_);
-    throwIfBad();
-    if (timed) timeStep(team, omp_get_wtime() - start);
+    if (!plain) {
+#pragma omp atomic write
+        plainState_ = false;
+    }
+    if (verlet) foldLargest(movedMid2, moved2);
+#pragma omp barrier
+    // The last step's closing kicks reported before this barrier, and nothing reports to
+    // badKick_ until this step's: every thread reads the same value.
+    if (badKick_ != n) return false;
+    // A Verlet list must hold every pair within 2h at the mid-step positions the drift
+    // reads (NaN compares false: a bad state is left to the watchdog below).
+    if (verlet && movedMid2 > moveLimit2) {
+#pragma omp single
+        {
+            try {
+                grid_.build(midPosition_, listRadius());
+            } catch (...) {
+                gridError_ = std::current_exception();
+            }
+        }
+        if (!gridError_) buildList(midPosition_);
+    }
+    // 2. Drift: rates at the mid-step state, then the update (which writes nothing the
+    // rates of other particles read: they read the mid-step positions and the volumes).
+    // Without XSPH (ε̄ = 0) the XSPH sum only multiplies 0; it is skipped when that cannot
+    // show: in a plain state the sum is finite, so 0 × sum = ±0, and v + (±0) = v for a
+    // velocity component that is not −0.
+    // On the lattice (no XSPH), the sums Ḟ and F, then L = Ḟ F⁻¹ in the update; a state
+    // that is not plain takes the pair lists' path, as it would without the lattice.
+    const bool latticeRates = lattice && plainState_;
+    const bool fused = latticeRates && fusedUpdates;
+    if (fused) {
+        latticeAdvance(dt, slot, mineBegin, mineEnd);
+    } else if (latticeRates) {
+        lattice_.rates(gradient_, midDeformation_, slot, mineBegin, mineEnd);
+    } else if (params_.xsph > 0.0 || !plainState_) {
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i)
+            driftRates<true>(i);
+    } else {
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i)
+            driftRates<false>(i);
+    }
+    std::size_t first = n;
+    moved2 = 0.0;
+    if (fused) {
+        first = firstBad(mineBegin, mineEnd); // latticeAdvance did the update
+    } else {
+        // (`fused` is the same on every thread, so all or none meet this work-sharing loop)
+#pragma omp for schedule(static) nowait
+        for (std::size_t i = 0; i < n; ++i) {
+            advanceParticle(i, dt, latticeRates);
+            if (lattice) lattice_.setPosition(i, p_.position[i]);
+            if (first == n && !particleOk(i)) first = i;
+            if (verlet)
+                moved2 = std::max(moved2, (p_.position[i] - listPosition_[i]).squaredNorm());
+        }
+    }
+    reportBad(first, badParticle_);
+    if (verlet) foldLargest(movedEnd2, moved2);
+#pragma omp barrier
+    // After the barrier every thread reads the same shared flags, so each takes the same
+    // branches below and meets the same work-sharing constructs. The positions are final.
+    // The master's writes here reach the other threads at the barrier every path below meets
+    // before the next step reads them (the grid's single, or computeAcceleration's); no other
+    // thread reads the clock or the flags it resets in between.
+    const bool ok = badParticle_ == n;
+    if (ok) loads.steppedChunk(k, mineBegin, mineEnd);
+#pragma omp master
+    {
+        time_ += dt;
+        ++steps_;
+        if (ok) {
+            plainState_ = true;
+            shared.movedMid2[(k + 1) & 1] = 0.0;
+            shared.movedEnd2[(k + 1) & 1] = 0.0;
+            loads.stepped(k);
+            const double now = omp_get_wtime();
+            if (k != shared.untimed) timeStep(shared.team, now - shared.stamp);
+            shared.stamp = now;
+        }
+    }
+    const bool rebuild = !referencePairs() && (!verlet || !(movedEnd2 <= moveLimit2));
+    // The check comes before the neighbour search sees a bad position; the grid is one
+    // O(n) counting sort, and throws for a runaway particle (rethrown after the region).
+    // Without a rebuild (the reference pairs) there is nothing to wait for here.
+    if (ok && !gridError_ && rebuild) {
+#pragma omp single
+        {
+            try {
+                grid_.build(p_.position, listRadius());
+            } catch (...) {
+                gridError_ = std::current_exception();
+            }
+        }
+    }
+    if (!ok || gridError_) return false;
+    // 3. Rebuild (with a skin, when needed) and a^{n+1} (which reads laggedVelocity_,
+    // so that the kick may change the velocities while other threads still sum),
+    // 4. kick, check.
+    computeAcceleration(rebuild, slot, mineBegin, mineEnd);
+    first = n;
+    if (fusedUpdates) {
+        latticeKick<false>(halfDt, externalForce, slot, mineBegin, mineEnd);
+        first = firstBad(mineBegin, mineEnd);
+    } else {
+        for (std::size_t i = mineBegin; i < mineEnd; ++i) {
+            kickParticle(i, halfDt, externalForce);
+            if (first == n && !particleOk(i)) first = i;
+        }
+    }
+    mine.failed = first != n;
+    reportBad(first, badKick_);
+    // Off the fused lattice path the momentum sums read the neighbours' laggedVelocity_, which
+    // the next step's opening kick writes: wait for them. (On it they read the lattice's
+    // velocity slot of this step, and the next step writes the other one.)
+    if (!fusedUpdates) {
+#pragma omp barrier
+    }
+    return true;
 }
 
 namespace {
@@ -783,11 +857,11 @@ std::size_t SolidSolver::firstBad(std::size_t begin, std::size_t end) const {
     return p_.size();
 }
 
-void SolidSolver::reportBad(std::size_t first) {
+void SolidSolver::reportBad(std::size_t first, std::size_t& shared) {
     // The first index over all threads: the same particle whoever found it.
     if (first >= p_.size()) return; // this thread found none: nothing to fold in
 #pragma omp critical(floe_solid_check)
-    if (first < badParticle_) badParticle_ = first;
+    if (first < shared) shared = first;
 }
 
 void SolidSolver::throwIfBad() const {

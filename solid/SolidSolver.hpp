@@ -19,6 +19,7 @@
 #include "solid/SfdiGradient.hpp"
 #include "solid/SolidParameters.hpp"
 #include "solid/SolidParticles.hpp"
+#include "solid/SolidStepLoads.hpp"
 #include "solid/TeamPairList.hpp"
 
 #include <exception>
@@ -54,7 +55,8 @@ struct SolidSolverState {
 /// a^{n+1} is kept for the first kick of the next step, so each step costs one gradient pass and
 /// one momentum pass.
 ///
-/// Threads: a step is one parallel region whose loops share the particles out by index. Every
+/// Threads: steps() runs its steps in one parallel region (step() is steps() of one) whose
+/// loops share the particles out by index, the same to each thread in every loop. Every
 /// particle's arithmetic is the same whoever computes it, and every sum runs over a list in a
 /// fixed order, so the results are bit-for-bit the same for any thread count (and any
 /// ThreadPolicy).
@@ -137,6 +139,14 @@ class SolidSolver {
     /// Throws InputError for a bad dt or force size, NumericalError from the watchdog (a NaN
     /// anywhere, or density outside [densityMin, densityMax] ρ0).
     void step(Real dt, std::span<const Vec> externalForce = {});
+    /// `count` steps of dt, step k under loads.force(k), with loads' hooks between them: the
+    /// same results, bit for bit, as step(dt, force(k)) for k = 0 … count − 1 with
+    /// stepped(k) after each, but the steps run in one parallel region, so the threads are
+    /// woken once and wait at three barriers per step instead of five synchronisations (a
+    /// coupled fluid step's 85 sub-steps of the floe_flexure plate; docs/PERFORMANCE.md). An
+    /// adaptive ThreadPolicy splits them into a region per run of one choice. Throws as step()
+    /// does, after the step that failed.
+    void steps(int count, Real dt, SolidStepLoads& loads);
 
     /// The state to continue from (between steps).
     SolidSolverState state() const;
@@ -160,8 +170,9 @@ class SolidSolver {
     /// The first particle of [begin, end) that fails particleOk(), or size(): one vectorised
     /// pass, and a second, scalar, only when some particle fails.
     std::size_t firstBad(std::size_t begin, std::size_t end) const;
-    /// Fold one thread's first bad index into badParticle_ (from a parallel region).
-    void reportBad(std::size_t first);
+    /// Fold one thread's first bad index into `shared` (badParticle_ or badKick_; from a
+    /// parallel region).
+    void reportBad(std::size_t first, std::size_t& shared);
     /// Throw the watchdog's NumericalError naming badParticle_, if it is a particle.
     void throwIfBad() const;
 
@@ -170,7 +181,8 @@ class SolidSolver {
     /// region); then a^{n+1} into accInternal_. Work-shared: every thread of a parallel region
     /// calls it, or one thread outside any. [mineBegin, mineEnd): the particles this thread's
     /// `omp for schedule(static)` loops over all particles get (the lattice's sums take them).
-    void computeAcceleration(bool rebuild, std::size_t mineBegin, std::size_t mineEnd);
+    /// `slot`: the lattice's velocity slot of the step (PlateLattice::setVelocity).
+    void computeAcceleration(bool rebuild, int slot, std::size_t mineBegin, std::size_t mineEnd);
     /// The current-configuration list at `x` (grid_ built on x), and, for Verlet lists, where
     /// it was built. Work-shared, ends without a barrier.
     void buildList(std::span<const Vec> x);
@@ -192,7 +204,7 @@ class SolidSolver {
     /// fusesLatticeUpdates(): advanceParticle for [begin, end) inside the lattice's loop over
     /// Ḟ_i and F_i at mid-step: L = Ḟ F⁻¹, ε̇ and Ω, σ by HookeJaumann::advance2d, and the
     /// position (also into the lattice). Ends without a barrier.
-    void latticeAdvance(Real dt, std::size_t begin, std::size_t end);
+    void latticeAdvance(Real dt, int slot, std::size_t begin, std::size_t end);
     /// accInternal_ for every particle (work-shared), one instantiation per option.
     template <MomentumForm Form, bool Artificial> void accelerationPass();
     /// SolidPairs::Reference with the TL form and no artificial stress: the viscous term of
@@ -220,7 +232,7 @@ class SolidSolver {
     /// fusesLatticeUpdates(): kickParticle for [begin, end), vectorised; `First`: with the rest
     /// of the step's first loop, returning whether all are plainVelocityAndVolume().
     template <bool First>
-    bool latticeKick(Real halfDt, std::span<const Vec> externalForce, std::size_t begin,
+    bool latticeKick(Real halfDt, std::span<const Vec> externalForce, int slot, std::size_t begin,
                      std::size_t end);
     /// Velocity gradient, continuity sum and XSPH velocity of particle i at the mid-step state.
     template <bool Xsph> void driftRates(std::size_t i);
@@ -230,6 +242,28 @@ class SolidSolver {
     /// Every velocity component finite, below 1e100 in magnitude and not −0, and the volume
     /// below 1e100: the drift may then skip the XSPH sum when ε̄ = 0 (see step()).
     static bool plainVelocityAndVolume(const Vec& v, Real volume);
+    /// A thread's particles in steps()'s region, and whether the last closing kick found one
+    /// of them bad.
+    struct StepChunk {
+        std::size_t begin, end;
+        bool failed;
+    };
+    /// What the threads of steps()'s region share besides the solver: the largest squared
+    /// displacements folded in a step (two slots, by the step's parity, so that the master
+    /// resets the next step's while this step's is read), and the step timing (master only).
+    struct RegionShared {
+        Real movedMid2[2] = {0.0, 0.0};
+        Real movedEnd2[2] = {0.0, 0.0};
+        double stamp = 0.0; ///< wall time at the last step's end
+        int untimed = -1;   ///< the step not to time (the first ever), or −1
+        int team = 1;
+        long long slotBase = 0; ///< step k's velocity slot is (slotBase + k) mod 2
+    };
+    /// One step of steps() inside its region, called by every thread; false on every thread
+    /// alike when the watchdog or the grid stopped it.
+    bool stepInRegion(int k, Real dt, SolidStepLoads& loads, StepChunk& mine, RegionShared& shared);
+    /// How many of `remaining` steps may run in one region on the team chooseTeam() chose.
+    int runLength(int remaining) const;
     /// Threads for the next step under threadPolicy_ (1 below the parallel threshold).
     int chooseTeam();
     /// ThreadPolicy::Adaptive: note how long a step on `team` threads took.
@@ -256,6 +290,9 @@ class SolidSolver {
     Real time_ = 0.0;
     long long steps_ = 0;
     std::size_t badParticle_ = 0; ///< first particle failing the check, or size()
+    /// The same for the closing kick's check, read one barrier later than badParticle_
+    /// (steps(): the next step's drift reports to badParticle_ meanwhile).
+    std::size_t badKick_ = 0;
     ThreadPolicy threadPolicy_ = ThreadPolicy::Adaptive;
     int lastTeam_ = 1;
     /// Adaptive: smoothed wall seconds per step on one thread [0] and on the team [1] (< 0:

@@ -12,14 +12,15 @@ void SolidSolver::syncLattice() {
     if (!lattice_.active()) return;
     for (std::size_t i = 0; i < p_.size(); ++i) {
         lattice_.setPosition(i, p_.position[i]);
-        lattice_.setVelocity(i, laggedVelocity_[i]);
+        lattice_.setVelocity(i, laggedVelocity_[i], 0); // both slots: a first evaluation
+        lattice_.setVelocity(i, laggedVelocity_[i], 1); // reads either
         lattice_.setMassAndVolume(i, p_.mass[i], refVolume_[i]);
     }
 }
 
 template <bool First>
-bool SolidSolver::latticeKick(Real halfDt, std::span<const Vec> externalForce, std::size_t begin,
-                              std::size_t end) {
+bool SolidSolver::latticeKick(Real halfDt, std::span<const Vec> externalForce, int slot,
+                              std::size_t begin, std::size_t end) {
     // kickParticle for [begin, end) in one vectorised loop (a clamped particle's v and a are
     // zero); the first kick also does the rest of step()'s first loop (the mid-step positions,
     // the volumes, v^{n+½} for the sums) and returns whether every particle is
@@ -64,7 +65,7 @@ bool SolidSolver::latticeKick(Real halfDt, std::span<const Vec> externalForce, s
             lagged[i][0] = vx;
             lagged[i][1] = vy;
             lattice.setMidPosition(i, Vec(mx, my));
-            lattice.setVelocity(i, Vec(vx, vy));
+            lattice.setVelocity(i, Vec(vx, vy), slot);
             // plainVelocityAndVolume without branches: |v| < 1e100, not −0, V < 1e100
             const bool negZero = ((vx == 0.0) & (std::copysign(1.0, vx) < 0.0)) |
                                  ((vy == 0.0) & (std::copysign(1.0, vy) < 0.0));
@@ -74,17 +75,20 @@ bool SolidSolver::latticeKick(Real halfDt, std::span<const Vec> externalForce, s
     return plain != 0;
 }
 
-template bool SolidSolver::latticeKick<true>(Real, std::span<const Vec>, std::size_t, std::size_t);
-template bool SolidSolver::latticeKick<false>(Real, std::span<const Vec>, std::size_t, std::size_t);
+template bool SolidSolver::latticeKick<true>(Real, std::span<const Vec>, int, std::size_t,
+                                             std::size_t);
+template bool SolidSolver::latticeKick<false>(Real, std::span<const Vec>, int, std::size_t,
+                                              std::size_t);
 
 void SolidSolver::latticePrepare(std::size_t begin, std::size_t end) {
+    // F alone (no velocities: any slot)
     const Mat* __restrict stress = p_.stress.data();
     const Real* __restrict mass = p_.mass.data();
     const Real* __restrict volume0 = refVolume_.data();
     Real* __restrict density = p_.density.data();
     PlateLattice& lattice = lattice_;
     lattice_.forEachGradient<false>(
-        false, begin, end, [=, &lattice](std::size_t i, const LatticeGradients& F) {
+        false, 0, begin, end, [=, &lattice](std::size_t i, const LatticeGradients& F) {
             // ρ = m/(V⁰ J): mass conservation in the reference configuration
             // (SolidPairs::Reference)
             const Real J = F.f00 * F.f11 - F.f01 * F.f10;
@@ -99,7 +103,7 @@ void SolidSolver::latticePrepare(std::size_t begin, std::size_t end) {
         });
 }
 
-void SolidSolver::latticeAdvance(Real dt, std::size_t begin, std::size_t end) {
+void SolidSolver::latticeAdvance(Real dt, int slot, std::size_t begin, std::size_t end) {
     Mat* __restrict stress = p_.stress.data();
     Real* __restrict stressZZ = p_.stressZZ.data();
     Mat* __restrict strainRate = p_.strainRate.data();
@@ -110,7 +114,7 @@ void SolidSolver::latticeAdvance(Real dt, std::size_t begin, std::size_t end) {
     const HookeJaumann& hooke = hooke_;
     PlateLattice& lattice = lattice_;
     lattice_.forEachGradient<true>(
-        true, begin, end, [=, &hooke, &lattice](std::size_t i, const LatticeGradients& g) {
+        true, slot, begin, end, [=, &hooke, &lattice](std::size_t i, const LatticeGradients& g) {
             // L = Ḟ F⁻¹ at the mid-step state
             const Real inv = 1.0 / (g.f00 * g.f11 - g.f01 * g.f10);
             const Real i00 = g.f11 * inv, i01 = -g.f01 * inv, i10 = -g.f10 * inv, i11 = g.f00 * inv;
