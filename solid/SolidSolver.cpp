@@ -648,45 +648,60 @@ bool SolidSolver::stepInRegion(int k, Real dt, SolidStepLoads& loads, StepChunk&
     // own particles' earlier loops wrote, it follows without a barrier (nowait). From one step
     // to the next nothing waits: the closing kick and the next step's opening kick are both on
     // the thread's own particles, and the shared flags are reset where no thread reads them.
-    const std::size_t n = p_.size();
-    const std::span<const Vec> externalForce = loads.force(k);
-    const Real halfDt = 0.5 * dt;
+    RegionStep step = regionStep(k, dt, loads, shared);
+    if (!openingKick(step, mine)) return false;
+    drift(step, mine);
+    if (!endOfStep(step, loads, mine, shared)) return false;
+    closingKick(step, mine);
+    return true;
+}
+
+SolidSolver::RegionStep SolidSolver::regionStep(int k, Real dt, SolidStepLoads& loads,
+                                                RegionShared& shared) const {
+    RegionStep s;
+    s.k = k;
+    s.dt = dt;
+    s.halfDt = 0.5 * dt;
+    s.externalForce = loads.force(k);
+    // The lattice's velocity slot of this step (PlateLattice::setVelocity): the steps alternate.
+    s.slot = static_cast<int>((shared.slotBase + k) & 1);
     // Verlet lists: rebuilt when a particle has moved half the skin from where they were
     // built; two particles then cannot have closed in from beyond the list radius to within
     // the support 2h.
-    const bool verlet = !referencePairs() && params_.neighbourSkin > 0.0;
+    s.verlet = !referencePairs() && params_.neighbourSkin > 0.0;
     const Real halfSkin = 0.5 * params_.neighbourSkin * kernel_.support();
-    const Real moveLimit2 = halfSkin * halfSkin;
+    s.moveLimit2 = halfSkin * halfSkin;
     // the largest squared displacement from where the lists were built of the mid-step and of
     // the end-of-step positions, folded by all threads: this step's slot (the master resets
     // the other one for the next step while this one is still read)
-    Real& movedMid2 = shared.movedMid2[k & 1];
-    Real& movedEnd2 = shared.movedEnd2[k & 1];
-    const bool lattice = usesPlateLattice();
-    const bool fusedUpdates = fusesLatticeUpdates();
-    const std::size_t mineBegin = mine.begin, mineEnd = mine.end;
-    // The lattice's velocity slot of this step (PlateLattice::setVelocity): the steps alternate.
-    const int slot = static_cast<int>((shared.slotBase + k) & 1);
+    s.movedMid2 = &shared.movedMid2[k & 1];
+    s.movedEnd2 = &shared.movedEnd2[k & 1];
+    return s;
+}
+
+bool SolidSolver::openingKick(const RegionStep& s, const StepChunk& mine) {
     // 1. Kick; the mid-step positions and the volumes the drift reads. A thread whose particles
     // failed the last step's closing kick leaves them as the watchdog found them (all threads
     // learn of it after the barrier below).
+    const std::size_t n = p_.size();
+    const bool lattice = usesPlateLattice();
     bool plain = true;
     Real moved2 = 0.0;
     if (mine.failed) {
-    } else if (fusedUpdates) {
-        plain = latticeKick<true>(halfDt, externalForce, slot, mineBegin, mineEnd);
+    } else if (fusesLatticeUpdates()) {
+        plain = latticeKick<true>(s.halfDt, s.externalForce, s.slot, mine.begin, mine.end);
     } else {
-        for (std::size_t i = mineBegin; i < mineEnd; ++i) {
-            kickParticle(i, halfDt, externalForce);
-            midPosition_[i] = p_.position[i] + halfDt * p_.velocity[i];
+        for (std::size_t i = mine.begin; i < mine.end; ++i) {
+            kickParticle(i, s.halfDt, s.externalForce);
+            midPosition_[i] = p_.position[i] + s.halfDt * p_.velocity[i];
             volume_[i] = p_.mass[i] / p_.density[i];
             laggedVelocity_[i] = p_.velocity[i];
             if (lattice) {
                 lattice_.setMidPosition(i, midPosition_[i]);
-                lattice_.setVelocity(i, p_.velocity[i], slot);
+                lattice_.setVelocity(i, p_.velocity[i], s.slot);
             }
             plain = plain && plainVelocityAndVolume(p_.velocity[i], volume_[i]);
-            if (verlet)
+            if (s.verlet)
                 moved2 = std::max(moved2, (midPosition_[i] - listPosition_[i]).squaredNorm());
         }
     }
@@ -694,14 +709,14 @@ bool SolidSolver::stepInRegion(int k, Real dt, SolidStepLoads& loads, StepChunk&
 #pragma omp atomic write
         plainState_ = false;
     }
-    if (verlet) foldLargest(movedMid2, moved2);
+    if (s.verlet) foldLargest(*s.movedMid2, moved2);
 #pragma omp barrier
     // The last step's closing kicks reported before this barrier, and nothing reports to
     // badKick_ until this step's: every thread reads the same value.
     if (badKick_ != n) return false;
     // A Verlet list must hold every pair within 2h at the mid-step positions the drift
     // reads (NaN compares false: a bad state is left to the watchdog below).
-    if (verlet && movedMid2 > moveLimit2) {
+    if (s.verlet && *s.movedMid2 > s.moveLimit2) {
 #pragma omp single
         {
             try {
@@ -712,6 +727,10 @@ bool SolidSolver::stepInRegion(int k, Real dt, SolidStepLoads& loads, StepChunk&
         }
         if (!gridError_) buildList(midPosition_);
     }
+    return true;
+}
+
+void SolidSolver::drift(const RegionStep& s, const StepChunk& mine) {
     // 2. Drift: rates at the mid-step state, then the update (which writes nothing the
     // rates of other particles read: they read the mid-step positions and the volumes).
     // Without XSPH (ε̄ = 0) the XSPH sum only multiplies 0; it is skipped when that cannot
@@ -719,12 +738,14 @@ bool SolidSolver::stepInRegion(int k, Real dt, SolidStepLoads& loads, StepChunk&
     // velocity component that is not −0.
     // On the lattice (no XSPH), the sums Ḟ and F, then L = Ḟ F⁻¹ in the update; a state
     // that is not plain takes the pair lists' path, as it would without the lattice.
+    const std::size_t n = p_.size();
+    const bool lattice = usesPlateLattice();
     const bool latticeRates = lattice && plainState_;
-    const bool fused = latticeRates && fusedUpdates;
+    const bool fused = latticeRates && fusesLatticeUpdates();
     if (fused) {
-        latticeAdvance(dt, slot, mineBegin, mineEnd);
+        latticeAdvance(s.dt, s.slot, mine.begin, mine.end);
     } else if (latticeRates) {
-        lattice_.rates(gradient_, midDeformation_, slot, mineBegin, mineEnd);
+        lattice_.rates(gradient_, midDeformation_, s.slot, mine.begin, mine.end);
     } else if (params_.xsph > 0.0 || !plainState_) {
 #pragma omp for schedule(static) nowait
         for (std::size_t i = 0; i < n; ++i)
@@ -735,33 +756,38 @@ bool SolidSolver::stepInRegion(int k, Real dt, SolidStepLoads& loads, StepChunk&
             driftRates<false>(i);
     }
     std::size_t first = n;
-    moved2 = 0.0;
+    Real moved2 = 0.0;
     if (fused) {
-        first = firstBad(mineBegin, mineEnd); // latticeAdvance did the update
+        first = firstBad(mine.begin, mine.end); // latticeAdvance did the update
     } else {
         // (`fused` is the same on every thread, so all or none meet this work-sharing loop)
 #pragma omp for schedule(static) nowait
         for (std::size_t i = 0; i < n; ++i) {
-            advanceParticle(i, dt, latticeRates);
+            advanceParticle(i, s.dt, latticeRates);
             if (lattice) lattice_.setPosition(i, p_.position[i]);
             if (first == n && !particleOk(i)) first = i;
-            if (verlet)
+            if (s.verlet)
                 moved2 = std::max(moved2, (p_.position[i] - listPosition_[i]).squaredNorm());
         }
     }
     reportBad(first, badParticle_);
-    if (verlet) foldLargest(movedEnd2, moved2);
+    if (s.verlet) foldLargest(*s.movedEnd2, moved2);
 #pragma omp barrier
-    // After the barrier every thread reads the same shared flags, so each takes the same
+}
+
+bool SolidSolver::endOfStep(RegionStep& s, SolidStepLoads& loads, const StepChunk& mine,
+                            RegionShared& shared) {
+    // After drift()'s barrier every thread reads the same shared flags, so each takes the same
     // branches below and meets the same work-sharing constructs. The positions are final.
     // The master's writes here reach the other threads at the barrier every path below meets
     // before the next step reads them (the grid's single, or computeAcceleration's); no other
     // thread reads the clock or the flags it resets in between.
-    const bool ok = badParticle_ == n;
-    if (ok) loads.steppedChunk(k, mineBegin, mineEnd);
+    const int k = s.k;
+    const bool ok = badParticle_ == p_.size();
+    if (ok) loads.steppedChunk(k, mine.begin, mine.end);
 #pragma omp master
     {
-        time_ += dt;
+        time_ += s.dt;
         ++steps_;
         if (ok) {
             plainState_ = true;
@@ -773,11 +799,13 @@ bool SolidSolver::stepInRegion(int k, Real dt, SolidStepLoads& loads, StepChunk&
             shared.stamp = now;
         }
     }
-    const bool rebuild = !referencePairs() && (!verlet || !(movedEnd2 <= moveLimit2));
+    // This step's displacement slot, which the master above left alone: the same on every
+    // thread.
+    s.rebuild = !referencePairs() && (!s.verlet || !(*s.movedEnd2 <= s.moveLimit2));
     // The check comes before the neighbour search sees a bad position; the grid is one
     // O(n) counting sort, and throws for a runaway particle (rethrown after the region).
     // Without a rebuild (the reference pairs) there is nothing to wait for here.
-    if (ok && !gridError_ && rebuild) {
+    if (ok && !gridError_ && s.rebuild) {
 #pragma omp single
         {
             try {
@@ -787,18 +815,22 @@ bool SolidSolver::stepInRegion(int k, Real dt, SolidStepLoads& loads, StepChunk&
             }
         }
     }
-    if (!ok || gridError_) return false;
+    return ok && !gridError_;
+}
+
+void SolidSolver::closingKick(const RegionStep& s, StepChunk& mine) {
     // 3. Rebuild (with a skin, when needed) and a^{n+1} (which reads laggedVelocity_,
     // so that the kick may change the velocities while other threads still sum),
     // 4. kick, check.
-    computeAcceleration(rebuild, slot, mineBegin, mineEnd);
-    first = n;
-    if (fusedUpdates) {
-        latticeKick<false>(halfDt, externalForce, slot, mineBegin, mineEnd);
-        first = firstBad(mineBegin, mineEnd);
+    const std::size_t n = p_.size();
+    computeAcceleration(s.rebuild, s.slot, mine.begin, mine.end);
+    std::size_t first = n;
+    if (fusesLatticeUpdates()) {
+        latticeKick<false>(s.halfDt, s.externalForce, s.slot, mine.begin, mine.end);
+        first = firstBad(mine.begin, mine.end);
     } else {
-        for (std::size_t i = mineBegin; i < mineEnd; ++i) {
-            kickParticle(i, halfDt, externalForce);
+        for (std::size_t i = mine.begin; i < mine.end; ++i) {
+            kickParticle(i, s.halfDt, s.externalForce);
             if (first == n && !particleOk(i)) first = i;
         }
     }
@@ -807,10 +839,9 @@ bool SolidSolver::stepInRegion(int k, Real dt, SolidStepLoads& loads, StepChunk&
     // Off the fused lattice path the momentum sums read the neighbours' laggedVelocity_, which
     // the next step's opening kick writes: wait for them. (On it they read the lattice's
     // velocity slot of this step, and the next step writes the other one.)
-    if (!fusedUpdates) {
+    if (!fusesLatticeUpdates()) {
 #pragma omp barrier
     }
-    return true;
 }
 
 namespace {

@@ -260,8 +260,33 @@ class SolidSolver {
         long long slotBase = 0; ///< step k's velocity slot is (slotBase + k) mod 2
     };
     /// One step of steps() inside its region, called by every thread; false on every thread
-    /// alike when the watchdog or the grid stopped it.
+    /// alike when the watchdog or the grid stopped it. Its four phases follow.
     bool stepInRegion(int k, Real dt, SolidStepLoads& loads, StepChunk& mine, RegionShared& shared);
+    /// What step k of a region fixes before its loops, the same on every thread.
+    struct RegionStep {
+        int k = 0;
+        Real dt = 0.0, halfDt = 0.0;
+        std::span<const Vec> externalForce; ///< the loads' force of step k
+        int slot = 0;                       ///< the lattice's velocity slot of step k
+        bool verlet = false;                ///< Verlet lists (rebuilt on displacement)
+        Real moveLimit2 = 0.0;              ///< the squared displacement that rebuilds them
+        Real* movedMid2 = nullptr;          ///< this step's folded displacements (RegionShared)
+        Real* movedEnd2 = nullptr;
+        bool rebuild = false; ///< the lists are rebuilt at the step's end (set by endOfStep)
+    };
+    RegionStep regionStep(int k, Real dt, SolidStepLoads& loads, RegionShared& shared) const;
+    /// 1. The opening kick of this thread's particles, the mid-step positions and volumes, then a
+    /// barrier; false when the last step's closing kick failed somewhere. Rebuilds a Verlet
+    /// list that the mid-step positions outgrew.
+    bool openingKick(const RegionStep& s, const StepChunk& mine);
+    /// 2. The drift: the rates at mid-step and the update to the step's end, checked; a barrier.
+    void drift(const RegionStep& s, const StepChunk& mine);
+    /// 3. The hooks and the master's bookkeeping of a finished step, and the grid for a list
+    /// rebuild; false when the step failed.
+    bool endOfStep(RegionStep& s, SolidStepLoads& loads, const StepChunk& mine,
+                   RegionShared& shared);
+    /// 4. a^{n+1} and the closing kick, checked (a barrier off the fused lattice path only).
+    void closingKick(const RegionStep& s, StepChunk& mine);
     /// How many of `remaining` steps may run in one region on the team chooseTeam() chose.
     int runLength(int remaining) const;
     /// Threads for the next step under threadPolicy_ (1 below the parallel threshold).
