@@ -15,15 +15,63 @@ bool PlateLattice::build(std::span<const Vec> X, const NeighbourList& pairs,
     if (n == 0 || pairs.size() != n || weight.size() != pairs.pairCount() ||
         weightBack.size() != pairs.pairCount() || !(dx > 0.0))
         return false;
-    // 1. The rectangles: runs of particles on one row at dx apart (x fastest), then whole rows
-    // of the same length dx above one another.
+    Cells cells;
+    std::vector<Block> blocks = rectangles(X, dx, cells);
+    std::vector<std::pair<long, long>> offsets;
+    if (!slotOffsets(pairs, cells, offsets)) return false;
+    // The kernels are compiled for a few slot counts (kFixedSlots): the real slots come first,
+    // then slots of offset (0, 0) with zero weights up to the next such count.
+    std::size_t S = offsets.size();
+    for (std::size_t fixed : kFixedSlots)
+        if (fixed >= S) {
+            S = fixed;
+            break;
+        }
+    const std::size_t realSlots = offsets.size();
+    std::size_t pad = 0;
+    for (Block& b : blocks) {
+        const std::ptrdiff_t nx = b.offset[0];
+        b.offset.resize(S);
+        for (std::size_t s = 0; s < realSlots; ++s) {
+            b.offset[s] = offsets[s].second + offsets[s].first * nx;
+            pad = std::max(pad, static_cast<std::size_t>(std::abs(b.offset[s])));
+        }
+    }
+    layWeights(pairs, weight, weightBack, cells, offsets, S);
+    n_ = n;
+    pad_ = pad;
+    slotA_.assign(S, 0);
+    slotB_.assign(S, 0);
+    for (std::size_t s = 0; s < realSlots; ++s) {
+        slotA_[s] = static_cast<int>(offsets[s].second);
+        slotB_[s] = static_cast<int>(offsets[s].first);
+    }
+    chooseGradientSlots(S);
+    for (Block& b : blocks) {
+        b.gradientOffset.clear();
+        for (std::size_t s : gradientSlot_)
+            b.gradientOffset.push_back(b.offset[s]);
+    }
+    blocks_ = std::move(blocks);
+    for (std::vector<Real>* f : {&cx_, &cy_, &mx_, &my_, &vx_[0], &vy_[0], &vx_[1], &vy_[1], &rho_,
+                                 &p00_, &p01_, &p10_, &p11_, &mass_, &vol0_})
+        f->assign(n + 2 * pad, 0.0);
+    return true;
+}
+
+std::vector<PlateLattice::Block> PlateLattice::rectangles(std::span<const Vec> X, Real dx,
+                                                          Cells& cells) {
+    // Runs of particles on one row at dx apart (x fastest), then whole rows of the same length
+    // dx above one another. Each block's offset holds its row length for now.
+    const std::size_t n = X.size();
     const Real tol = 1.0e-6 * dx;
     auto at = [&](std::size_t k, Real x, Real y) {
         return std::abs(X[k][0] - x) <= tol && std::abs(X[k][1] - y) <= tol;
     };
     std::vector<Block> blocks;
-    std::vector<std::size_t> blockOf(n);
-    std::vector<long> column(n), row(n);
+    cells.blockOf.assign(n, 0);
+    cells.column.assign(n, 0);
+    cells.row.assign(n, 0);
     for (std::size_t first = 0; first < n;) {
         const Real x0 = X[first][0], y0 = X[first][1];
         std::size_t nx = 1;
@@ -43,44 +91,38 @@ bool PlateLattice::build(std::span<const Vec> X, const NeighbourList& pairs,
         b.first = first;
         b.count = nx * ny;
         for (std::size_t k = 0; k < b.count; ++k) {
-            blockOf[first + k] = blocks.size();
-            column[first + k] = static_cast<long>(k % nx);
-            row[first + k] = static_cast<long>(k / nx);
+            cells.blockOf[first + k] = blocks.size();
+            cells.column[first + k] = static_cast<long>(k % nx);
+            cells.row[first + k] = static_cast<long>(k / nx);
         }
-        b.offset.assign(1, static_cast<std::ptrdiff_t>(nx)); // the row length, for now
+        b.offset.assign(1, static_cast<std::ptrdiff_t>(nx));
         blocks.push_back(std::move(b));
         first += nx * ny;
     }
-    // 2. The slots: every lattice offset a pair has, all pairs within one rectangle.
-    std::vector<std::pair<long, long>> offsets; // (b, a): sorted, rows first
-    for (std::size_t i = 0; i < n; ++i)
+    return blocks;
+}
+
+bool PlateLattice::slotOffsets(const NeighbourList& pairs, const Cells& cells,
+                               std::vector<std::pair<long, long>>& offsets) {
+    // Every lattice offset (rows, columns) a pair has, sorted rows first; false when a pair
+    // joins two rectangles or there is no pair at all (isolated particles: nothing to gain).
+    offsets.clear();
+    for (std::size_t i = 0; i < pairs.size(); ++i)
         for (Index j : pairs.of(i)) {
             const std::size_t js = static_cast<std::size_t>(j);
-            if (blockOf[js] != blockOf[i]) return false;
-            offsets.emplace_back(row[js] - row[i], column[js] - column[i]);
+            if (cells.blockOf[js] != cells.blockOf[i]) return false;
+            offsets.emplace_back(cells.row[js] - cells.row[i], cells.column[js] - cells.column[i]);
         }
     std::sort(offsets.begin(), offsets.end());
     offsets.erase(std::unique(offsets.begin(), offsets.end()), offsets.end());
-    if (offsets.empty()) return false; // isolated particles: nothing to gain
-    // The kernels are compiled for a few slot counts (kFixedSlots): the real slots come first,
-    // then slots of offset (0, 0) with zero weights up to the next such count.
-    std::size_t S = offsets.size();
-    for (std::size_t fixed : kFixedSlots)
-        if (fixed >= S) {
-            S = fixed;
-            break;
-        }
-    const std::size_t realSlots = offsets.size();
-    std::size_t pad = 0;
-    for (Block& b : blocks) {
-        const std::ptrdiff_t nx = b.offset[0];
-        b.offset.resize(S);
-        for (std::size_t s = 0; s < realSlots; ++s) {
-            b.offset[s] = offsets[s].second + offsets[s].first * nx;
-            pad = std::max(pad, static_cast<std::size_t>(std::abs(b.offset[s])));
-        }
-    }
-    // 3. The weights by slot.
+    return !offsets.empty();
+}
+
+void PlateLattice::layWeights(const NeighbourList& pairs, std::span<const Vec> weight,
+                              std::span<const Vec> weightBack, const Cells& cells,
+                              const std::vector<std::pair<long, long>>& offsets, std::size_t S) {
+    // g⁰_ij and g⁰_ji of each list entry at its slot s, s n + i; zero where there is no pair.
+    const std::size_t n = pairs.size();
     gx_.assign(S * n, 0.0);
     gy_ = bx_ = by_ = valid_ = gx_;
     for (std::size_t i = 0; i < n; ++i) {
@@ -88,7 +130,8 @@ bool PlateLattice::build(std::span<const Vec> X, const NeighbourList& pairs,
         const std::size_t k0 = pairs.offsets()[i];
         for (std::size_t k = 0; k < list.size(); ++k) {
             const std::size_t js = static_cast<std::size_t>(list[k]);
-            const std::pair<long, long> ab(row[js] - row[i], column[js] - column[i]);
+            const std::pair<long, long> ab(cells.row[js] - cells.row[i],
+                                           cells.column[js] - cells.column[i]);
             const std::size_t s = static_cast<std::size_t>(
                 std::lower_bound(offsets.begin(), offsets.end(), ab) - offsets.begin());
             const std::size_t e = s * n + i;
@@ -99,20 +142,16 @@ bool PlateLattice::build(std::span<const Vec> X, const NeighbourList& pairs,
             valid_[e] = 1.0;
         }
     }
-    n_ = n;
-    pad_ = pad;
-    slotA_.assign(S, 0);
-    slotB_.assign(S, 0);
-    for (std::size_t s = 0; s < realSlots; ++s) {
-        slotA_[s] = static_cast<int>(offsets[s].second);
-        slotB_[s] = static_cast<int>(offsets[s].first);
-    }
-    // 4. The slots of F and Ḟ: a slot whose g⁰ are all negligible (kNegligibleWeight) adds
+}
+
+void PlateLattice::chooseGradientSlots(std::size_t S) {
+    // The slots of F and Ḟ: a slot whose g⁰ are all negligible (kNegligibleWeight) adds
     // terms below the last bit of any sum that is not itself within 1e-30 of zero, so leaving
     // it out gives the same F (floe_flexure's probes and snapshots equal to the bit over
     // 66 000 sub-steps) with a third less work on a plate whose lists reach the support
     // radius (the floe plate at h_s = dx_s: 8 of 12 slots). The momentum keeps every slot:
     // its viscosity is evaluated at the current distance, which falls inside the support.
+    const std::size_t n = n_;
     Real largest = 0.0;
     for (std::size_t e = 0; e < S * n; ++e)
         largest = std::max({largest, std::abs(gx_[e]), std::abs(gy_[e])});
@@ -139,16 +178,6 @@ bool PlateLattice::build(std::span<const Vec> X, const NeighbourList& pairs,
     gradientSlot_ = used;
     for (std::size_t k = 0; gradientSlot_.size() < G; ++k)
         gradientSlot_.push_back(unused[k]); // negligible or zero weights
-    for (Block& b : blocks) {
-        b.gradientOffset.clear();
-        for (std::size_t s : gradientSlot_)
-            b.gradientOffset.push_back(b.offset[s]);
-    }
-    blocks_ = std::move(blocks);
-    for (std::vector<Real>* f : {&cx_, &cy_, &mx_, &my_, &vx_[0], &vy_[0], &vx_[1], &vy_[1], &rho_,
-                                 &p00_, &p01_, &p10_, &p11_, &mass_, &vol0_})
-        f->assign(n + 2 * pad, 0.0);
-    return true;
 }
 
 template <std::size_t FixedS>

@@ -169,6 +169,20 @@ class PlateLattice {
         std::vector<std::ptrdiff_t> offset;         ///< index offset of each slot, a + b nx
         std::vector<std::ptrdiff_t> gradientOffset; ///< offset of each of gradientSlot_
     };
+    /// Each particle's rectangle and its column and row in it (build()).
+    struct Cells {
+        std::vector<std::size_t> blockOf;
+        std::vector<long> column, row;
+    };
+    // The steps of build(): the rectangles, the lattice offsets of the pairs (the slots), the
+    // weights by slot (into gx_ … valid_) and the slots F and Ḟ sum over (gradientSlot_).
+    static std::vector<Block> rectangles(std::span<const Vec> X, Real dx, Cells& cells);
+    static bool slotOffsets(const NeighbourList& pairs, const Cells& cells,
+                            std::vector<std::pair<long, long>>& offsets);
+    void layWeights(const NeighbourList& pairs, std::span<const Vec> weight,
+                    std::span<const Vec> weightBack, const Cells& cells,
+                    const std::vector<std::pair<long, long>>& offsets, std::size_t S);
+    void chooseGradientSlots(std::size_t S);
     /// The particles of block b within [begin, end) (an empty range when none).
     static std::pair<std::ptrdiff_t, std::ptrdiff_t> part(const Block& b, std::size_t begin,
                                                           std::size_t end) {
