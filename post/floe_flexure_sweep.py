@@ -35,7 +35,7 @@ length of the sweep (with the water, wave and material of a finished run) whethe
 runs have finished.
 
 --archive DIR (the shipped sweep: docs/data/floe_flexure_sweep) keeps what the analysis of
-each completed run reads (its case.ini, and per segment run.json, probes.csv with the time
+each completed run reads, as soon as the run completes (its case.ini, and per segment run.json, probes.csv with the time
 and the case's probes only, and the free-surface elevations at the --incident gauges at every
 snapshot; about 0.2 MB against the run's 0.9 GB of snapshots) in DIR, and
 takes a run completed there instead of running it again when its case.ini is the one the sweep
@@ -202,12 +202,13 @@ def next_run(case, out, floesph, threads):
     return base
 
 
-def run_all(commands, jobs):
+def run_all(commands, jobs, on_done=None):
     """Run `commands` ((case, argv) pairs), `jobs` at a time in list order; returns 130 or 143
     when a run was interrupted (the others then running are waited for, none is started after
     it), else 0. A run that fails is reported and the sweep goes on. A Ctrl-C reaches the runs
     too (the terminal signals the whole process group), which then stop with a snapshot to
-    resume from: the sweep waits for that instead of killing them mid-step."""
+    resume from: the sweep waits for that instead of killing them mid-step. on_done(case) is
+    called as each run ends with exit 0, while the others go on."""
     pending, running, interrupted = list(commands), [], 0
     while running or (pending and not interrupted):
         while pending and len(running) < jobs and not interrupted:
@@ -223,6 +224,9 @@ def run_all(commands, jobs):
             rc = child.poll()
             if rc is None:
                 still.append((case, child))
+            elif rc == 0:
+                if on_done is not None:
+                    on_done(case)
             elif rc in (130, 143):
                 print(f"floe_flexure_sweep.py: {case} interrupted; the same command goes on "
                       "from its snapshot", file=sys.stderr)
@@ -514,8 +518,22 @@ def main(argv=None):
         for _, cmd in commands:
             print(" ".join(cmd))
         return 0
+    def archive_when_done(case):
+        # A sweep longer than a sitting keeps each run as it completes, not only at its end.
+        L, H, _, out = next(job for job in jobs if job[2] == case)
+        folder = os.path.join(args.archive, run_name(L, H))
+        try:
+            if fp.read_run(segments(out)[-1]).get("status") != "completed":
+                return
+            if archived_segments(folder, case) is None:
+                archive_run(case, out, folder, incident_gauges(args.incident))
+                print(f"{run_name(L, H)}: completed; kept in {args.archive} (commit it)",
+                      flush=True)
+        except (fa.PostError, OSError, KeyError, ValueError) as e:
+            print(f"floe_flexure_sweep.py: {out}: not archived: {e}", file=sys.stderr)
+
     if not args.analyse_only:
-        rc = run_all(commands, args.jobs)
+        rc = run_all(commands, args.jobs, archive_when_done if args.archive else None)
         if rc:
             return rc
     rows = []

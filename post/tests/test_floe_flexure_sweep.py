@@ -302,6 +302,37 @@ class Reading(unittest.TestCase):
             with open(os.path.join(kept, "case.ini")) as f:
                 self.assertIn("E = 500e6", f.read())
 
+    def test_run_all_reports_each_run_that_ends_well_as_it_ends(self):
+        done = []
+        rc = sweep.run_all([("a", ["true"]), ("b", ["false"]), ("c", ["sh", "-c", "exit 3"]),
+                            ("d", ["true"])], 2, done.append)
+        self.assertEqual(rc, 0)
+        self.assertEqual(sorted(done), ["a", "d"])
+
+    def test_a_run_is_archived_as_soon_as_it_completes(self):
+        with tempfile.TemporaryDirectory() as folder:
+            wave = syn.wave_report(period=0.8, height=0.02)
+            names = ["surge", "heave", "pitch", "flexure_mid", "tension_left", "tension_right",
+                     "eta_a", "eta_b"]
+            prepared = os.path.join(folder, "prepared")
+            syn.write_run(prepared, {}, wave, status="completed")
+            t = np.arange(0, 8.0, 0.005)
+            probes = {"t": t}
+            probes.update({n: 1e-3 * np.cos(wave["omega"] * t) for n in names})
+            syn.write_probes(prepared, probes)
+            root, archive = os.path.join(folder, "root"), os.path.join(folder, "archive")
+            out = os.path.join(root, "L0.5_H0.02", "out")
+            # the stand-in run leaves a completed run in its output folder
+            _, fake = fake_floesph(folder, '"$2"', f"mkdir -p {out} && cp {prepared}/* {out}/\n")
+            args = ["--base", BASE, "--lengths", "0.5", "--heights", "0.02", "--incident",
+                    "stokes", "--archive", archive, "--floesph", fake]
+            with unittest.mock.patch.object(sweep, "theory_per_amplitude", return_value=0.05):
+                rc, text = quiet(sweep.main, [root, *args])
+            self.assertEqual(rc, 0, text)
+            self.assertIn("L0.5_H0.02: completed; kept in", text)
+            kept = os.path.join(archive, "L0.5_H0.02")
+            self.assertEqual(sorted(os.listdir(kept)), ["case.ini", "out"])
+
     def test_a_segment_killed_outright_is_archived_without_a_run_report(self):
         # The session's cut kills a run with no run.json; the segment resumed from it names it.
         with tempfile.TemporaryDirectory() as folder:
