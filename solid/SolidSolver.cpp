@@ -301,37 +301,44 @@ Vec SolidSolver::internalAcceleration(std::size_t i) const {
                 p_.mass[i];
         }
     }
-    if constexpr (totalLagrangian) {
-        // m_i a_i = Σ_j (V⁰_i P_i g⁰_ij − V⁰_j P_j g⁰_ji) over the reference neighbours
-        // (MomentumForm::TotalLagrangian): −∂/∂x_i of Σ_k V⁰_k P_k : F_k.
-        const auto ref = refList_.of(i);
-        const std::size_t k0 = refList_.offsets()[i];
-        Vec f = Vec::Zero();
-        for (std::size_t k = 0; k < ref.size(); ++k) {
-            const std::size_t js = static_cast<std::size_t>(ref[k]);
-            f.noalias() += refVolume_[i] * (stressPK1_[i] * refWeight_[k0 + k]) -
-                           refVolume_[js] * (stressPK1_[js] * refWeightBack_[k0 + k]);
-        }
-        const Real gammaHG = params_.hourglassStiffness;
-        if (gammaHG > 0.0) {
-            // Ganzenmüller (2015): δ^i_ij = (F_i X_ij − x_ij)·x_ij/|x_ij|, X_ij = X_j − X_i,
-            // f_i = −½ γ Σ_j V⁰_i V⁰_j W(|X_ij|) E/|X_ij|² (δ^i_ij + δ^j_ji) x_ij/|x_ij|.
-            for (std::size_t k = 0; k < ref.size(); ++k) {
-                const std::size_t js = static_cast<std::size_t>(ref[k]);
-                const Vec& X = refSeparation_[k0 + k];
-                const Vec x = p_.position[js] - p_.position[i];
-                const Real R2 = X.squaredNorm(), r = x.norm();
-                if (!(R2 > 0.0) || !(r > 0.0)) continue;
-                const Vec e = x / r;
-                const Real di = (deformation_[i] * X - x).dot(e);
-                const Real dj = (deformation_[js] * X - x).dot(e); // F_j X_ji − x_ji = −(…)
-                const Real c = hourglassWeight_[k0 + k];
-                f.noalias() += (0.5 * gammaHG * c * (di + dj)) * (-e);
-            }
-        }
-        a.noalias() += f / p_.mass[i];
-    }
+    if constexpr (totalLagrangian) a.noalias() += totalLagrangianForce(i) / p_.mass[i];
     return a;
+}
+
+Vec SolidSolver::totalLagrangianForce(std::size_t i) const {
+    // m_i a_i = Σ_j (V⁰_i P_i g⁰_ij − V⁰_j P_j g⁰_ji) over the reference neighbours
+    // (MomentumForm::TotalLagrangian): −∂/∂x_i of Σ_k V⁰_k P_k : F_k.
+    const auto ref = refList_.of(i);
+    const std::size_t k0 = refList_.offsets()[i];
+    Vec f = Vec::Zero();
+    for (std::size_t k = 0; k < ref.size(); ++k) {
+        const std::size_t js = static_cast<std::size_t>(ref[k]);
+        f.noalias() += refVolume_[i] * (stressPK1_[i] * refWeight_[k0 + k]) -
+                       refVolume_[js] * (stressPK1_[js] * refWeightBack_[k0 + k]);
+    }
+    if (params_.hourglassStiffness > 0.0) addHourglassForce(i, f);
+    return f;
+}
+
+void SolidSolver::addHourglassForce(std::size_t i, Vec& f) const {
+    // Ganzenmüller (2015): δ^i_ij = (F_i X_ij − x_ij)·x_ij/|x_ij|, X_ij = X_j − X_i,
+    // f_i = −½ γ Σ_j V⁰_i V⁰_j W(|X_ij|) E/|X_ij|² (δ^i_ij + δ^j_ji) x_ij/|x_ij|, added to f
+    // term by term (the order of the sum the stress terms began).
+    const Real gammaHG = params_.hourglassStiffness;
+    const auto ref = refList_.of(i);
+    const std::size_t k0 = refList_.offsets()[i];
+    for (std::size_t k = 0; k < ref.size(); ++k) {
+        const std::size_t js = static_cast<std::size_t>(ref[k]);
+        const Vec& X = refSeparation_[k0 + k];
+        const Vec x = p_.position[js] - p_.position[i];
+        const Real R2 = X.squaredNorm(), r = x.norm();
+        if (!(R2 > 0.0) || !(r > 0.0)) continue;
+        const Vec e = x / r;
+        const Real di = (deformation_[i] * X - x).dot(e);
+        const Real dj = (deformation_[js] * X - x).dot(e); // F_j X_ji − x_ji = −(…)
+        const Real c = hourglassWeight_[k0 + k];
+        f.noalias() += (0.5 * gammaHG * c * (di + dj)) * (-e);
+    }
 }
 
 SolidSolverState SolidSolver::state() const {

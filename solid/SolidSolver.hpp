@@ -195,6 +195,10 @@ class SolidSolver {
     Real listRadius() const { return kernel_.support() * (1.0 + params_.neighbourSkin); }
     /// Fold one thread's largest squared displacement into `shared` (from a parallel region).
     static void foldLargest(Real& shared, Real mine);
+    /// MomentumForm::TotalLagrangian: m_i times the stress part of a_i, with the hourglass
+    /// control when it is on.
+    Vec totalLagrangianForce(std::size_t i) const;
+    void addHourglassForce(std::size_t i, Vec& f) const;
     /// Per-particle inputs of the momentum sum: σ/ρ², R_i, M_i⁻¹ or F_i and P_i.
     void prepareParticle(std::size_t i);
     /// fusesLatticeUpdates(): prepareParticle for the particles [begin, end) inside the
