@@ -60,72 +60,84 @@ SolidSolver::SolidSolver(SolidParticles particles, const ElasticMaterial& materi
     gradient_.assign(n, Mat::Zero());
     if (params_.neighbourSkin > 0.0) listPosition_.assign(n, Vec::Zero());
     if (params_.momentumForm == MomentumForm::SfdiAdjoint) momentInverse_.assign(n, Mat::Zero());
-    if (params_.momentumForm == MomentumForm::TotalLagrangian) {
-        refPosition_ = p_.position;
-        refVolume_.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-            refVolume_[i] = p_.volume(i);
-        CellGrid grid;
-        grid.build(refPosition_, kernel_.support());
-        refList_.buildSelf(refPosition_, grid, kernel_.support());
-        momentInverse_.assign(n, Mat::Zero());
-        for (std::size_t i = 0; i < n; ++i)
-            sfdi_.invert(SfdiGradient::momentMatrix(i, refPosition_, refList_.of(i), kernel_),
-                         momentInverse_[i]);
-        // g⁰_ij and g⁰_ji of every reference pair, in the list's order: they depend on the
-        // reference configuration alone, and the step reads them five times per pair.
-        const std::size_t pairs = refList_.pairCount();
-        refWeight_.resize(pairs);
-        refWeightBack_.resize(pairs);
-        const bool hourglass = params_.hourglassStiffness > 0.0;
-        if (hourglass) {
-            refSeparation_.resize(pairs);
-            hourglassWeight_.assign(pairs, 0.0);
+    if (params_.momentumForm == MomentumForm::TotalLagrangian) setUpReferenceConfiguration();
+}
+
+void SolidSolver::setUpReferenceConfiguration() {
+    const std::size_t n = p_.size();
+    refPosition_ = p_.position;
+    refVolume_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        refVolume_[i] = p_.volume(i);
+    CellGrid grid;
+    grid.build(refPosition_, kernel_.support());
+    refList_.buildSelf(refPosition_, grid, kernel_.support());
+    momentInverse_.assign(n, Mat::Zero());
+    for (std::size_t i = 0; i < n; ++i)
+        sfdi_.invert(SfdiGradient::momentMatrix(i, refPosition_, refList_.of(i), kernel_),
+                     momentInverse_[i]);
+    buildReferenceWeights();
+    stressPK1_.assign(n, Mat::Zero());
+    deformation_.assign(n, Mat::Identity());
+    // The lattice path computes the viscosity per side, which gives the pair-list pass's
+    // terms (Π_ij = Π_ji, ∇_j W_ji = −∇_i W_ij), and has no hourglass term.
+    const bool hourglass = params_.hourglassStiffness > 0.0;
+    if (viscousByPairs() && !hourglass &&
+        lattice_.build(refPosition_, refList_, refWeight_, refWeightBack_, dx_)) {
+        midDeformation_.assign(n, Mat::Identity());
+        syncLattice();
+    }
+    if (viscousByPairs()) buildReferenceMirror();
+}
+
+void SolidSolver::buildReferenceWeights() {
+    // g⁰_ij and g⁰_ji of every reference pair, in the list's order: they depend on the
+    // reference configuration alone, and the step reads them five times per pair.
+    const std::size_t n = p_.size(), pairs = refList_.pairCount();
+    refWeight_.resize(pairs);
+    refWeightBack_.resize(pairs);
+    const bool hourglass = params_.hourglassStiffness > 0.0;
+    if (hourglass) {
+        refSeparation_.resize(pairs);
+        hourglassWeight_.assign(pairs, 0.0);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto ref = refList_.of(i);
+        const std::size_t k0 = refList_.offsets()[i];
+        for (std::size_t k = 0; k < ref.size(); ++k) {
+            const Index j = ref[k];
+            const std::size_t js = static_cast<std::size_t>(j);
+            refWeight_[k0 + k] = referenceWeightVector(i, j);
+            refWeightBack_[k0 + k] = referenceWeightVector(js, static_cast<Index>(i));
+            if (!hourglass) continue;
+            const Vec X = refPosition_[js] - refPosition_[i];
+            refSeparation_[k0 + k] = X;
+            const Real R2 = X.squaredNorm();
+            if (R2 > 0.0)
+                hourglassWeight_[k0 + k] = refVolume_[i] * refVolume_[js] *
+                                           kernel_.W(std::sqrt(R2)) * material_.youngsModulus() /
+                                           R2;
         }
-        for (std::size_t i = 0; i < n; ++i) {
-            const auto ref = refList_.of(i);
-            const std::size_t k0 = refList_.offsets()[i];
-            for (std::size_t k = 0; k < ref.size(); ++k) {
-                const Index j = ref[k];
-                const std::size_t js = static_cast<std::size_t>(j);
-                refWeight_[k0 + k] = referenceWeightVector(i, j);
-                refWeightBack_[k0 + k] = referenceWeightVector(js, static_cast<Index>(i));
-                if (!hourglass) continue;
-                const Vec X = refPosition_[js] - refPosition_[i];
-                refSeparation_[k0 + k] = X;
-                const Real R2 = X.squaredNorm();
-                if (R2 > 0.0)
-                    hourglassWeight_[k0 + k] = refVolume_[i] * refVolume_[js] *
-                                               kernel_.W(std::sqrt(R2)) *
-                                               material_.youngsModulus() / R2;
-            }
-        }
-        stressPK1_.assign(n, Mat::Zero());
-        deformation_.assign(n, Mat::Identity());
-        // The lattice path computes the viscosity per side, which gives the pair-list pass's
-        // terms (Π_ij = Π_ji, ∇_j W_ji = −∇_i W_ij), and has no hourglass term.
-        if (viscousByPairs() && !hourglass &&
-            lattice_.build(refPosition_, refList_, refWeight_, refWeightBack_, dx_)) {
-            midDeformation_.assign(n, Mat::Identity());
-            syncLattice();
-        }
-        if (viscousByPairs()) {
-            // The list holds both (i, j) and (j, i): the distance test is symmetric.
-            refMirror_.resize(pairs);
-            viscousTerm_.assign(pairs, Vec::Zero());
-            for (std::size_t i = 0; i < n; ++i) {
-                const auto ref = refList_.of(i);
-                const std::size_t k0 = refList_.offsets()[i];
-                for (std::size_t k = 0; k < ref.size(); ++k) {
-                    const std::size_t js = static_cast<std::size_t>(ref[k]);
-                    const auto back = refList_.of(js);
-                    const auto at = std::find(back.begin(), back.end(), static_cast<Index>(i));
-                    if (at == back.end())
-                        throw std::logic_error("SolidSolver: the reference list is not symmetric");
-                    refMirror_[k0 + k] = static_cast<Index>(
-                        refList_.offsets()[js] + static_cast<std::size_t>(at - back.begin()));
-                }
-            }
+    }
+}
+
+void SolidSolver::buildReferenceMirror() {
+    // The entry of (j, i) for each entry (i, j): the list holds both, the distance test being
+    // symmetric (viscousPairPass writes a pair's term to both).
+    const std::size_t n = p_.size();
+    refMirror_.resize(refList_.pairCount());
+    viscousTerm_.assign(refList_.pairCount(), Vec::Zero());
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto ref = refList_.of(i);
+        const std::size_t k0 = refList_.offsets()[i];
+        for (std::size_t k = 0; k < ref.size(); ++k) {
+            const std::size_t js = static_cast<std::size_t>(ref[k]);
+            const auto back = refList_.of(js);
+            const auto at = std::find(back.begin(), back.end(), static_cast<Index>(i));
+            if (at == back.end())
+                throw std::logic_error("SolidSolver: the reference list is not symmetric");
+            refMirror_[k0 + k] = static_cast<Index>(refList_.offsets()[js] +
+                                                    static_cast<std::size_t>(at - back.begin()));
         }
     }
 }

@@ -195,6 +195,11 @@ class SolidSolver {
     Real listRadius() const { return kernel_.support() * (1.0 + params_.neighbourSkin); }
     /// Fold one thread's largest squared displacement into `shared` (from a parallel region).
     static void foldLargest(Real& shared, Real mine);
+    /// MomentumForm::TotalLagrangian, at construction: the reference positions, volumes, pairs
+    /// and their weights, the plate lattice when it applies, and each pair's mirror entry.
+    void setUpReferenceConfiguration();
+    void buildReferenceWeights();
+    void buildReferenceMirror();
     /// MomentumForm::TotalLagrangian: m_i times the stress part of a_i, with the hourglass
     /// control when it is on.
     Vec totalLagrangianForce(std::size_t i) const;
