@@ -232,6 +232,13 @@ FluidParameters readFluidParameters(const CaseConfig& c) {
     if (pairLoops != "full" && pairLoops != "half")
         c.fail("fluid.pair_loops", "unknown value '" + pairLoops + "'; allowed: full half");
     p.halfPairs = pairLoops == "half";
+    const std::string gradient = c.text("fluid.delta_gradient", "end_of_step");
+    if (gradient != "end_of_step" && gradient != "mid_step")
+        c.fail("fluid.delta_gradient",
+               "unknown value '" + gradient + "'; allowed: end_of_step mid_step");
+    p.midStepDensityGradient = gradient == "mid_step";
+    if (p.midStepDensityGradient && !p.halfPairs)
+        c.fail("fluid.delta_gradient", "mid_step needs fluid.pair_loops = half");
     return p;
 }
 

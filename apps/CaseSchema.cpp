@@ -31,6 +31,10 @@ const std::vector<KeySpec>& caseSchema() {
         {"fluid.pair_loops", false,
          "full (default: each fluid pair evaluated from both sides) or half (once, added to "
          "both; the sums in another order, so results differ in the last bits)"},
+        {"fluid.delta_gradient", false,
+         "where the delta-term's density gradient is evaluated: end_of_step (default, with the "
+         "continuity rate) or mid_step (summed by the mid-step force pass: one pair pass fewer "
+         "per step, the term lags half a step; needs fluid.pair_loops = half)"},
         {"solid.rho0", false, "solid reference density [kg/m^3] (> 0, default 1000)"},
         {"solid.E", false, "Young's modulus [Pa] (> 0; required in solid mode)"},
         {"solid.nu", false, "Poisson ratio in (-1, 0.5) (required in solid mode)"},

@@ -28,6 +28,12 @@ struct FluidParameters {
     /// Evaluate each fluid pair once and add it to both particles (ColouredPairs), instead of
     /// once from each side; the same equations, the sums in another order (`fluid.pair_loops`).
     bool halfPairs = false;
+    /// Take the δ-term's density gradient ⟨∇ρ⟩^L from the mid-step force pass, at
+    /// (x^{n+½}, ρ^{n+½}), instead of from a pass of its own at the end state where the
+    /// continuity rate is evaluated (`fluid.delta_gradient = mid_step`, half pair loops only).
+    /// One pair pass fewer per step; the δ-term lags by half a step, an O(Δt) change of a
+    /// diffusion term that is itself O(h).
+    bool midStepDensityGradient = false;
     /// Fluid particles must stay in this box (watchdog); default: unbounded.
     Vec domainMin = Vec::Constant(-1e30);
     Vec domainMax = Vec::Constant(1e30);

@@ -234,6 +234,7 @@ void FluidSolver::updatePressures() {
 }
 
 void FluidSolver::densityGradientPass() {
+    if (params_.midStepDensityGradient) return; // summed by the force pass (forcePassHalf)
     ScopedTimer timer(timers_.forces);
     // The δ-term is fluid-only, so the density gradient uses fluid neighbours only.
     if (params_.halfPairs) {
@@ -252,9 +253,16 @@ void FluidSolver::forcePass(std::span<const Vec> extraAcceleration) {
     // it give the same sums bit for bit and skip a dot product, a branch that about half the
     // pairs take (approaching or not: unpredictable) and a division per pair.
     const bool viscous = params_.alpha != 0.0;
-    if (params_.halfPairs)
-        return viscous ? forcePassHalf<true>(extraAcceleration)
-                       : forcePassHalf<false>(extraAcceleration);
+    if (params_.halfPairs) {
+        if (params_.midStepDensityGradient)
+            return viscous ? forcePassHalf<true, true>(extraAcceleration)
+                           : forcePassHalf<false, true>(extraAcceleration);
+        return viscous ? forcePassHalf<true, false>(extraAcceleration)
+                       : forcePassHalf<false, false>(extraAcceleration);
+    }
+    if (params_.midStepDensityGradient)
+        throw std::invalid_argument(
+            "FluidSolver: the mid-step density gradient needs the half pair loops");
     return viscous ? forcePassFull<true>(extraAcceleration)
                    : forcePassFull<false>(extraAcceleration);
 }
@@ -344,9 +352,11 @@ void FluidSolver::addBoundaryContinuity(std::size_t i, const Vec& xi, const Vec&
     }
 }
 
-template <bool Viscous> void FluidSolver::forcePassHalf(std::span<const Vec> extraAcceleration) {
+template <bool Viscous, bool Gradient>
+void FluidSolver::forcePassHalf(std::span<const Vec> extraAcceleration) {
     // forcePass with each pair once: the pressure term of j is V_i (p_i + p_j)/ρ_j ∇_j W_ji
-    // and ∇_j W_ji = −∇_i W_ij; Π_ij = Π_ji.
+    // and ∇_j W_ji = −∇_i W_ij; Π_ij = Π_ji. With Gradient, the sums of renormalisedGradient
+    // (half pairs) on the same pair geometry: A from −F r rᵀ, b from (ρ_j − ρ_i) F r_ij.
     ScopedTimer timer(timers_.forces);
     const std::size_t n = p_.size();
     const auto ns = static_cast<std::ptrdiff_t>(n);
@@ -358,6 +368,10 @@ template <bool Viscous> void FluidSolver::forcePassHalf(std::span<const Vec> ext
     pairScalar_.resize(n);
     Field<Vec>& acc = pairVector_;
     Field<Real>& invRho = pairScalar_;
+    if constexpr (Gradient) {
+        pairMatrix_.resize(n);
+        pairVector2_.resize(n);
+    }
     Real vmax2 = 0.0, amax2 = 0.0;
 #pragma omp parallel reduction(max : vmax2, amax2)
     {
@@ -365,6 +379,10 @@ template <bool Viscous> void FluidSolver::forcePassHalf(std::span<const Vec> ext
         for (std::ptrdiff_t i = 0; i < ns; ++i) {
             acc[i].setZero();
             invRho[i] = 1.0 / p_.density[i];
+            if constexpr (Gradient) {
+                pairMatrix_[i].setZero();
+                pairVector2_[i].setZero();
+            }
         }
         pairs_.forEachRow([&](std::size_t i, std::span<const Index> later) {
             // Restrict pointers and a local kernel: see renormalisedGradient (half pairs).
@@ -376,6 +394,8 @@ template <bool Viscous> void FluidSolver::forcePassHalf(std::span<const Vec> ext
             const Real* __restrict mass = p_.mass.data();
             const Real* __restrict inv = invRho.data();
             Vec* __restrict a = acc.data();
+            Mat* __restrict mat = pairMatrix_.data();
+            Vec* __restrict rh = pairVector2_.data();
             const WendlandC2 W = kernel_;
             const Real cut2 = support2;
             const Vec xi = x[i];
@@ -383,12 +403,22 @@ template <bool Viscous> void FluidSolver::forcePassHalf(std::span<const Vec> ext
             const Real pI = pr[i], rhoI = rho[i], Vi = vol[i];
             const Real invRhoI = inv[i], mI = mass[i];
             Vec accI = Vec::Zero();
+            Mat AI = Mat::Zero();
+            Vec bI = Vec::Zero();
             for (Index jj : later) {
                 const auto j = static_cast<std::size_t>(jj);
                 const Vec rij = xi - x[j];
                 const Real r2 = rij.squaredNorm();
                 if (r2 >= cut2) continue;
                 const Real Fij = W.dWdrOverR(std::sqrt(r2));
+                if constexpr (Gradient) {
+                    const Mat rr = rij * rij.transpose();
+                    AI.noalias() -= (vol[j] * Fij) * rr;
+                    mat[j].noalias() -= (Vi * Fij) * rr;
+                    const Vec df = ((rho[j] - rhoI) * Fij) * rij;
+                    bI += vol[j] * df;
+                    rh[j] += Vi * df;
+                }
                 const Real pSum = pI + pr[j];
                 Real fi = vol[j] * pSum * invRhoI;
                 Real fj = Vi * pSum * inv[j];
@@ -405,10 +435,17 @@ template <bool Viscous> void FluidSolver::forcePassHalf(std::span<const Vec> ext
                 a[j] += (Fij * fj) * rij;
             }
             a[i] += accI;
+            if constexpr (Gradient) {
+                mat[i] += AI;
+                rh[i] += bI;
+            }
         });
 #pragma omp for schedule(static)
         for (std::ptrdiff_t i = 0; i < ns; ++i) {
             const auto k = static_cast<std::size_t>(i);
+            if constexpr (Gradient)
+                gradRho_[k] =
+                    renormalise(pairMatrix_[k], pairVector2_[k], params_.renormMinEigenvalue);
             const Vec a =
                 completeAcceleration(k, acc[k], p_.pressure[k], invRho[k], extraAcceleration);
             vmax2 = std::max(vmax2, p_.velocity[k].squaredNorm());

@@ -143,7 +143,10 @@ class FluidSolver {
     // The momentum pass, each pair from both sides or (FluidParameters::halfPairs) once;
     // Viscous = false leaves out the artificial viscosity, for α = 0.
     template <bool Viscous> void forcePassFull(std::span<const Vec> extraAcceleration);
-    template <bool Viscous> void forcePassHalf(std::span<const Vec> extraAcceleration);
+    /// With `Gradient` the pass also sums the δ-term's renormalised density gradient at the
+    /// same state into gradRho_ (FluidParameters::midStepDensityGradient).
+    template <bool Viscous, bool Gradient>
+    void forcePassHalf(std::span<const Vec> extraAcceleration);
     // The continuity pass with each fluid pair once.
     void continuityPassHalf();
     /// The boundary sets' terms of particle i's momentum and continuity sums, added to `acc`
@@ -181,7 +184,7 @@ class FluidSolver {
     Field<Real> reorderScalar_;
     // scratch of the half-pair passes (sized on first use)
     Field<Mat> pairMatrix_;
-    Field<Vec> pairVector_;
+    Field<Vec> pairVector_, pairVector2_;
     Field<Real> pairScalar_, pairScalar2_;
     Field<Vec> reorderVector_;
     Field<Index> reorderIndex_;

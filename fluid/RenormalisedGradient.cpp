@@ -8,9 +8,7 @@
 
 namespace floe {
 
-namespace {
-/// L_i b_i, or b_i where A_i is too far from invertible.
-inline Vec renormalise(const Mat& A, const Vec& b, Real minEigenvalue) {
+Vec renormalise(const Mat& A, const Vec& b, Real minEigenvalue) {
     // A is symmetric by construction; its smallest eigenvalue decides whether to renormalise.
     Real lambdaMin;
     if constexpr (kDim == 2) {
@@ -24,7 +22,6 @@ inline Vec renormalise(const Mat& A, const Vec& b, Real minEigenvalue) {
     }
     return lambdaMin >= minEigenvalue ? Vec(A.inverse() * b) : b;
 }
-} // namespace
 
 void renormalisedGradient(std::span<const Vec> position, std::span<const Real> f,
                           std::span<const Real> volume, const NeighbourList& list,

@@ -14,6 +14,10 @@
 
 namespace floe {
 
+/// L_i b_i from the sums A_i and b_i = Σ_j (f_j − f_i) ∇_i W_ij V_j, or b_i where the smallest
+/// eigenvalue of A_i is below `minEigenvalue` (for passes that sum A and b themselves).
+Vec renormalise(const Mat& A, const Vec& b, Real minEigenvalue);
+
 /// Gradient of `f` at every point; `volume[j]` = V_j = m_j/ρ_j. Where the smallest eigenvalue of
 /// the symmetric A_i is below `minEigenvalue` (nearly empty or one-sided support), L_i = I.
 void renormalisedGradient(std::span<const Vec> position, std::span<const Real> f,

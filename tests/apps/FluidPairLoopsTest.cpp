@@ -77,3 +77,16 @@ TEST(FluidPairLoops, UnknownValueIsBadInputNamingTheKeyAndTheValues) {
                                out.string()),
         out, {"command line", "fluid.pair_loops", "full half"});
 }
+
+TEST(FluidDeltaGradient, UnknownValueAndFullLoopsAreBadInputNamingTheKey) {
+    const floe::test::TempDir tmp("delta_gradient_bad");
+    const auto out = tmp.path() / "out";
+    const std::string run = "run " + kCases + "hydrostatic_tank/case.ini --case.dx=0.02 ";
+    const std::string tail = " --no-plots --no-progress --output.dir=" + out.string();
+    floe::test::expectInputError(
+        floe::test::runFloesph(run + "--fluid.pair_loops=half --fluid.delta_gradient=late" + tail),
+        out, {"command line", "fluid.delta_gradient", "end_of_step mid_step"});
+    floe::test::expectInputError(
+        floe::test::runFloesph(run + "--fluid.delta_gradient=mid_step" + tail), out,
+        {"fluid.delta_gradient", "fluid.pair_loops = half"});
+}

@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -158,7 +159,7 @@ TEST(FluidSolver, TwoSidedBoundaryForceIsTheExactReaction) {
 namespace {
 // A jittered patch in a box of wall particles, every rate term active (pressure, viscosity,
 // δ-term, XSPH, walls).
-FluidSolver boxedPatch(bool halfPairs, Real dx = 0.01) {
+FluidSolver boxedPatch(bool halfPairs, Real dx = 0.01, bool midStepGradient = false) {
     FluidParticles p = patch(14, dx);
     for (std::size_t i = 0; i < p.size(); ++i) {
         p.position[i][0] += 0.13 * dx * std::sin(17.0 * static_cast<Real>(i));
@@ -168,6 +169,7 @@ FluidSolver boxedPatch(bool halfPairs, Real dx = 0.01) {
     FluidParameters fp = params(dx);
     fp.gravity[kUp] = -9.81;
     fp.halfPairs = halfPairs;
+    fp.midStepDensityGradient = midStepGradient;
     FluidSolver s(fp, std::move(p));
     BoundaryParticles wall;
     wall.name = "floor";
@@ -233,4 +235,73 @@ TEST(FluidSolverHalfPairs, ConservesMomentumAndIsTheSameForAnyThreadCount) {
     const auto one = run(1);
     EXPECT_EQ(run(2), one);
     EXPECT_EQ(run(3), one);
+}
+
+// fluid.delta_gradient = mid_step: the δ-term's renormalised density gradient summed by the
+// mid-step force pass instead of a pass of its own at the end state.
+namespace {
+Real rateScale(const FluidSolver& s) {
+    Real m = 0.0;
+    for (Real r : s.particles().densityRate)
+        m = std::max(m, std::abs(r));
+    return m;
+}
+
+/// max_i |Dρ_i(mid-step gradient) − Dρ_i(end-of-step gradient)| after one step of `dt`.
+Real lagAfterOneStep(Real dtFactor) {
+    FluidSolver end = boxedPatch(true), mid = boxedPatch(true, 0.01, true);
+    end.initialise();
+    mid.initialise();
+    const Real dt = dtFactor * end.stableTimeStep();
+    end.step(dt);
+    mid.step(dt);
+    Real d = 0.0;
+    for (std::size_t i = 0; i < end.particles().size(); ++i)
+        d = std::max(d, std::abs(end.particles().densityRate[i] - mid.particles().densityRate[i]));
+    return d;
+}
+} // namespace
+
+TEST(FluidSolverMidStepGradient, AtOneStateItIsTheGradientPassGradient) {
+    // initialise() evaluates the forces and the continuity rate at one state, so there the
+    // force pass's gradient sums must give the rate of the gradient's own pass.
+    FluidSolver end = boxedPatch(true), mid = boxedPatch(true, 0.01, true);
+    end.initialise();
+    mid.initialise();
+    const Real scale = rateScale(end);
+    ASSERT_GT(scale, 0.0);
+    for (std::size_t i = 0; i < end.particles().size(); ++i)
+        EXPECT_NEAR(mid.particles().densityRate[i], end.particles().densityRate[i], 1e-12 * scale)
+            << i;
+}
+
+TEST(FluidSolverMidStepGradient, ItsLagIsFirstOrderInTheStep) {
+    // After a step the gradient is half a step old: the rates differ by O(Δt), so halving the
+    // step halves the difference. (Seen failing when the force pass's gradient is not used:
+    // the difference is then zero.)
+    const Real d1 = lagAfterOneStep(0.5), d2 = lagAfterOneStep(0.25);
+    ASSERT_GT(d1, 0.0);
+    EXPECT_GT(d2 / d1, 0.4);
+    EXPECT_LT(d2 / d1, 0.6);
+}
+
+TEST(FluidSolverMidStepGradient, IsTheSameForAnyThreadCount) {
+    auto run = [](int threads) {
+        const int before = omp_get_max_threads();
+        omp_set_num_threads(threads);
+        FluidSolver s = boxedPatch(true, 0.01, true);
+        s.initialise();
+        for (int k = 0; k < 20; ++k)
+            s.step(0.5 * s.stableTimeStep());
+        omp_set_num_threads(before);
+        return s.particles().density;
+    };
+    const auto one = run(1);
+    EXPECT_EQ(run(2), one);
+    EXPECT_EQ(run(3), one);
+}
+
+TEST(FluidSolverMidStepGradient, NeedsTheHalfPairLoops) {
+    FluidSolver s = boxedPatch(false, 0.01, true);
+    EXPECT_THROW(s.initialise(), std::invalid_argument);
 }
