@@ -34,8 +34,10 @@ void fluidStep(benchmark::State& state) {
     const long n = state.range(0);
     const double kappa = static_cast<double>(state.range(1)) / 10.0;
     const bool half = state.range(2) != 0;
+    const bool midStepGradient = state.range(2) == 2;
     app::FluidSetup setup = damBreak(n, kappa);
     setup.params.halfPairs = half;
+    setup.params.midStepDensityGradient = midStepGradient;
     FluidSolver solver(setup.params, std::move(setup.fluid));
     for (auto& b : setup.boundaries)
         solver.addBoundary(std::move(b));
@@ -60,23 +62,31 @@ void fluidStep(benchmark::State& state) {
     const double listBytes = entries * sizeof(Index) + (np + 1) * sizeof(std::size_t);
     const double halfBytes =
         half ? sizeof(Index) + sizeof(Mat) + sizeof(Vec) + 2 * sizeof(Real) : 0.0;
-    state.counters["bytes_per_particle"] = storeBytes + scratchBytes + listBytes / np + halfBytes;
+    const double midStepBytes = midStepGradient ? sizeof(Vec) : 0.0; // b beside a in one pass
+    state.counters["bytes_per_particle"] =
+        storeBytes + scratchBytes + listBytes / np + halfBytes + midStepBytes;
     state.counters["half_pairs"] = half ? 1.0 : 0.0;
+    state.counters["mid_step_gradient"] = midStepGradient ? 1.0 : 0.0;
 }
 
 } // namespace
 
 // N ≈ 25 000, 100 000, 400 000 (1×, 4×, 16×) at h = 1.3 dx, and 100 000 at h = 1.5 dx; the
-// last argument 0 = each pair from both sides (the default), 1 = fluid.pair_loops = half.
+// last argument 0 = each pair from both sides (the default), 1 = fluid.pair_loops = half,
+// 2 = half with fluid.delta_gradient = mid_step.
 BENCHMARK(fluidStep)
     ->Args({25000, 13, 0})
     ->Args({25000, 13, 1})
+    ->Args({25000, 13, 2})
     ->Args({100000, 13, 0})
     ->Args({100000, 13, 1})
+    ->Args({100000, 13, 2})
     ->Args({400000, 13, 0})
     ->Args({400000, 13, 1})
+    ->Args({400000, 13, 2})
     ->Args({100000, 15, 0})
     ->Args({100000, 15, 1})
+    ->Args({100000, 15, 2})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0)
     ->UseRealTime();

@@ -23,9 +23,11 @@ floesph="$here/build/release/floesph"
 case "$rounds" in '' | *[!0-9]* | 0) echo "peer-gate: ROUNDS must be a positive integer" >&2; exit 2 ;; esac
 mkdir -p "$out"
 
-# The opt-in levers of docs/PERFORMANCE.md, "The viscosity once per reference pair, and C_f 0.7".
+# The opt-in levers of docs/PERFORMANCE.md, "The viscosity once per reference pair, and C_f 0.7",
+# and "The δ-term's gradient from the mid-step force pass".
 levers=(--fluid.cfl=0.7 --solid.cfl=0.6 --fluid.pair_loops=half --solid.pairs=reference
-        --coupling.interface_stiffness=15 --coupling.spring_reaction=true)
+        --coupling.interface_stiffness=15 --coupling.spring_reaction=true
+        --fluid.delta_gradient=mid_step)
 gate=("$here/cases/elastic_gate/case.ini" --case.dx=0.00125 --solid.dx=0.000625 --threads 2
       --no-plots --no-progress "${levers[@]}")
 
