@@ -411,14 +411,8 @@ void FluidSolver::forcePassHalf(std::span<const Vec> extraAcceleration) {
                 const Real r2 = rij.squaredNorm();
                 if (r2 >= cut2) continue;
                 const Real Fij = W.dWdrOverR(std::sqrt(r2));
-                if constexpr (Gradient) {
-                    const Mat rr = rij * rij.transpose();
-                    AI.noalias() -= (vol[j] * Fij) * rr;
-                    mat[j].noalias() -= (Vi * Fij) * rr;
-                    const Vec df = ((rho[j] - rhoI) * Fij) * rij;
-                    bI += vol[j] * df;
-                    rh[j] += Vi * df;
-                }
+                if constexpr (Gradient)
+                    addGradientPair(rij, Fij, rho[j] - rhoI, Vi, vol[j], AI, bI, mat[j], rh[j]);
                 const Real pSum = pI + pr[j];
                 Real fi = vol[j] * pSum * invRhoI;
                 Real fj = Vi * pSum * inv[j];

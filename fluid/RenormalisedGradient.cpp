@@ -60,8 +60,8 @@ void renormalisedGradient(std::span<const Vec> position, std::span<const Real> f
             matrix[i].setZero();
             rhs[i].setZero();
         }
-        // Pair (i, j): r r^T is the same from both sides, and (f_j − f_i) r_ij = (f_i − f_j) r_ji;
-        // i's terms are summed in registers and added once, j's go straight to its entry.
+        // Pair (i, j) by addGradientPair: i's terms are summed in registers and added once, j's
+        // go straight to its entry.
         pairs.forEachRow([&](std::size_t i, std::span<const Index> later) {
             // The inputs as restrict pointers and the kernel as a local copy: j's sums are
             // stores of doubles, which the compiler must otherwise assume may change the
@@ -82,13 +82,8 @@ void renormalisedGradient(std::span<const Vec> position, std::span<const Real> f
                 const Vec rij = xi - x[j];
                 const Real r2 = rij.squaredNorm();
                 if (r2 >= cut2) continue;
-                const Real Fij = W.dWdrOverR(std::sqrt(r2));
-                const Mat rr = rij * rij.transpose();
-                A.noalias() -= (vol[j] * Fij) * rr;
-                mat[j].noalias() -= (Vi * Fij) * rr;
-                const Vec df = ((fv[j] - fi) * Fij) * rij;
-                b += vol[j] * df;
-                rh[j] += Vi * df;
+                addGradientPair(rij, W.dWdrOverR(std::sqrt(r2)), fv[j] - fi, Vi, vol[j], A, b,
+                                mat[j], rh[j]);
             }
             mat[i] += A;
             rh[i] += b;

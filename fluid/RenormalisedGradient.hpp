@@ -18,6 +18,19 @@ namespace floe {
 /// eigenvalue of A_i is below `minEigenvalue` (for passes that sum A and b themselves).
 Vec renormalise(const Mat& A, const Vec& b, Real minEigenvalue);
 
+/// One pair's terms of A and b added to both points, for passes that visit each pair once:
+/// r rᵀ is the same from both sides and (f_j − f_i) r_ij = (f_i − f_j) r_ji. `fji` = f_j − f_i,
+/// `Fij` = ∂W/∂r / r at the pair's distance, `rij` = x_i − x_j.
+inline void addGradientPair(const Vec& rij, Real Fij, Real fji, Real Vi, Real Vj, Mat& Ai, Vec& bi,
+                            Mat& Aj, Vec& bj) {
+    const Mat rr = rij * rij.transpose();
+    Ai.noalias() -= (Vj * Fij) * rr; // ∇_i W ⊗ r_ji = −F r_ij r_ijᵀ
+    Aj.noalias() -= (Vi * Fij) * rr;
+    const Vec df = (fji * Fij) * rij;
+    bi += Vj * df;
+    bj += Vi * df;
+}
+
 /// Gradient of `f` at every point; `volume[j]` = V_j = m_j/ρ_j. Where the smallest eigenvalue of
 /// the symmetric A_i is below `minEigenvalue` (nearly empty or one-sided support), L_i = I.
 void renormalisedGradient(std::span<const Vec> position, std::span<const Real> f,
