@@ -15,12 +15,11 @@
 namespace floe {
 
 namespace {
-// Below this many particles a step runs on one thread. A step waits at two barriers on the
-// lattice (three under a mooring's loads, more off it, and the fork and join of its region when
-// it runs alone); a barrier costs about a microsecond while the threads spin, but tens when they
-// sleep (OMP_WAIT_POLICY=PASSIVE, or cores shared with other jobs), against roughly 0.4 µs of
-// work per particle and step on one thread: below about 500 particles a second thread cannot
-// win back what its barriers cost.
+// Below this many particles a step runs on one thread. A step waits at three barriers on the
+// lattice (more off it, and the fork and join of its region when it runs alone); a barrier costs
+// about a microsecond while the threads spin, but tens when they sleep (OMP_WAIT_POLICY=PASSIVE, or
+// cores shared with other jobs), against roughly 0.4 µs of work per particle and step on one
+// thread: below about 500 particles a second thread cannot win back what its barriers cost.
 constexpr std::size_t kParallelMin = 512;
 
 Real chooseSoundSpeed(const ElasticMaterial& m, SoundSpeed choice) {
@@ -802,14 +801,13 @@ bool SolidSolver::endOfStep(RegionStep& s, SolidStepLoads& loads, const StepChun
                             RegionShared& shared) {
     // After drift()'s barrier every thread reads the same shared flags, so each takes the same
     // branches below and meets the same work-sharing constructs. The positions are final.
-    // The master's writes here reach the other threads at the barrier every path meets before
-    // the next step reads them (the grid's single, computeAcceleration's, or, when the drift
-    // prepared the momentum sum, closingKick's for loads whose stepped() writes the next
-    // step's force: the master's stepped() then runs while the others sum their momentum); no
-    // other thread reads the clock or the flags it resets in between. Without any (the drift
-    // prepared, and stepped() writes nothing) the next step's opening kick may start before
-    // the master is done: it writes the other parity's `plain`, and the reference pairs have
-    // no displacements to fold.
+    // The master's writes here reach the other threads at the barrier every path below meets
+    // before the next step reads them (the grid's single, computeAcceleration's, or, when the
+    // drift prepared the momentum sum, the one below for loads that stepped() writes); no
+    // other thread reads the clock or the flags it resets in between. Without a barrier here
+    // (the drift prepared, and stepped() writes nothing) the next step's opening kick may
+    // start before the master is done: it writes the other parity's `plain`, and the reference
+    // pairs have no displacements to fold.
     const int k = s.k;
     const bool ok = badParticle_ == p_.size();
     if (ok) loads.steppedChunk(k, mine.begin, mine.end);
@@ -830,7 +828,9 @@ bool SolidSolver::endOfStep(RegionStep& s, SolidStepLoads& loads, const StepChun
     // This step's displacement slot, which the master above left alone: the same on every
     // thread.
     s.rebuild = !referencePairs() && (!s.verlet || !(*s.movedEnd2 <= s.moveLimit2));
-    s.waitForLoads = s.prepared && loads.steppedWrites();
+    if (ok && s.prepared && loads.steppedWrites()) {
+#pragma omp barrier
+    }
     // The check comes before the neighbour search sees a bad position; the grid is one
     // O(n) counting sort, and throws for a runaway particle (rethrown after the region).
     // Without a rebuild (the reference pairs) there is nothing to wait for here.
@@ -867,9 +867,8 @@ void SolidSolver::closingKick(const RegionStep& s, StepChunk& mine) {
     reportBad(first, badKick_);
     // Off the fused lattice path the momentum sums read the neighbours' laggedVelocity_, which
     // the next step's opening kick writes: wait for them. (On it they read the lattice's
-    // velocity slot of this step, and the next step writes the other one.) On it, wait for the
-    // master's stepped() when the next step's force comes from it (endOfStep).
-    if (!fusesLatticeUpdates() || s.waitForLoads) {
+    // velocity slot of this step, and the next step writes the other one.)
+    if (!fusesLatticeUpdates()) {
 #pragma omp barrier
     }
 }

@@ -142,7 +142,7 @@ class SolidSolver {
     /// `count` steps of dt, step k under loads.force(k), with loads' hooks between them: the
     /// same results, bit for bit, as step(dt, force(k)) for k = 0 … count − 1 with
     /// stepped(k) after each, but the steps run in one parallel region, so the threads are
-    /// woken once and wait at two or three barriers per step instead of five synchronisations (a
+    /// woken once and wait at three barriers per step instead of five synchronisations (a
     /// coupled fluid step's 85 sub-steps of the floe_flexure plate; docs/PERFORMANCE.md). An
     /// adaptive ThreadPolicy splits them into a region per run of one choice. Throws as step()
     /// does, after the step that failed.
@@ -296,9 +296,6 @@ class SolidSolver {
         bool* plain = nullptr; ///< RegionShared::plain of this step
         /// the drift wrote ρ and P at the step's end (latticeAdvance; set by drift)
         bool prepared = false;
-        /// the next step must wait at the end of this one for the loads' stepped() (set by
-        /// endOfStep)
-        bool waitForLoads = false;
     };
     RegionStep regionStep(int k, Real dt, SolidStepLoads& loads, RegionShared& shared) const;
     /// 1. The opening kick of this thread's particles, the mid-step positions and volumes, then a
