@@ -43,7 +43,6 @@ class SubStepLoads final : public SolidStepLoads {
     /// External loads: sub-step k's work, then sub-step k + 1's loads (on one thread, in
     /// particle order, as the reported sums need).
     void stepped(int k) override;
-    bool steppedWrites() const override { return hasExternal_; }
     /// Springs without external loads: the same per particle, on every thread.
     void steppedChunk(int k, std::size_t begin, std::size_t end) override;
 

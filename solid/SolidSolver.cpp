@@ -395,7 +395,7 @@ void SolidSolver::foldLargest(Real& shared, Real mine) {
 }
 
 void SolidSolver::computeAcceleration(bool rebuild, int slot, std::size_t mineBegin,
-                                      std::size_t mineEnd, bool prepared) {
+                                      std::size_t mineEnd) {
     // Updated Lagrangian: neighbours are those of the current configuration, rebuilt every step
     // (or, with a skin, when a particle has moved half of it). Each thread builds the lists of
     // its own particles, which are all it reads until the barrier after the next loop.
@@ -403,11 +403,9 @@ void SolidSolver::computeAcceleration(bool rebuild, int slot, std::size_t mineBe
     const std::size_t n = p_.size();
     const bool lattice = usesPlateLattice();
     if (fusesLatticeUpdates()) {
-        if (!prepared) {
-            latticePrepare(mineBegin, mineEnd);
-            // the momentum sum reads the neighbours' ρ and P
+        latticePrepare(mineBegin, mineEnd);
+        // the momentum sum reads the neighbours' ρ and P
 #pragma omp barrier
-        }
         lattice_.momentum(kernel_, LatticeViscosity{params_.alpha, params_.beta, c_}, accInternal_,
                           slot, mineBegin, mineEnd);
         return;
@@ -631,6 +629,7 @@ void SolidSolver::steps(int count, Real dt, SolidStepLoads& loads) {
         badParticle_ = n;
         badKick_ = n;
         gridError_ = nullptr;
+        plainState_ = true;
         RegionShared shared;
         shared.stamp = omp_get_wtime();
         shared.untimed = untimedFirst ? done : -1;
@@ -696,7 +695,6 @@ SolidSolver::RegionStep SolidSolver::regionStep(int k, Real dt, SolidStepLoads& 
     // the other one for the next step while this one is still read)
     s.movedMid2 = &shared.movedMid2[k & 1];
     s.movedEnd2 = &shared.movedEnd2[k & 1];
-    s.plain = &shared.plain[k & 1];
     return s;
 }
 
@@ -728,7 +726,7 @@ bool SolidSolver::openingKick(const RegionStep& s, const StepChunk& mine) {
     }
     if (!plain) {
 #pragma omp atomic write
-        *s.plain = false;
+        plainState_ = false;
     }
     if (s.verlet) foldLargest(*s.movedMid2, moved2);
 #pragma omp barrier
@@ -751,7 +749,7 @@ bool SolidSolver::openingKick(const RegionStep& s, const StepChunk& mine) {
     return true;
 }
 
-void SolidSolver::drift(RegionStep& s, const StepChunk& mine) {
+void SolidSolver::drift(const RegionStep& s, const StepChunk& mine) {
     // 2. Drift: rates at the mid-step state, then the update (which writes nothing the
     // rates of other particles read: they read the mid-step positions and the volumes).
     // Without XSPH (ε̄ = 0) the XSPH sum only multiplies 0; it is skipped when that cannot
@@ -761,14 +759,13 @@ void SolidSolver::drift(RegionStep& s, const StepChunk& mine) {
     // that is not plain takes the pair lists' path, as it would without the lattice.
     const std::size_t n = p_.size();
     const bool lattice = usesPlateLattice();
-    const bool latticeRates = lattice && *s.plain;
+    const bool latticeRates = lattice && plainState_;
     const bool fused = latticeRates && fusesLatticeUpdates();
-    s.prepared = fused;
     if (fused) {
         latticeAdvance(s.dt, s.slot, mine.begin, mine.end);
     } else if (latticeRates) {
         lattice_.rates(gradient_, midDeformation_, s.slot, mine.begin, mine.end);
-    } else if (params_.xsph > 0.0 || !*s.plain) {
+    } else if (params_.xsph > 0.0 || !plainState_) {
 #pragma omp for schedule(static) nowait
         for (std::size_t i = 0; i < n; ++i)
             driftRates<true>(i);
@@ -802,12 +799,8 @@ bool SolidSolver::endOfStep(RegionStep& s, SolidStepLoads& loads, const StepChun
     // After drift()'s barrier every thread reads the same shared flags, so each takes the same
     // branches below and meets the same work-sharing constructs. The positions are final.
     // The master's writes here reach the other threads at the barrier every path below meets
-    // before the next step reads them (the grid's single, computeAcceleration's, or, when the
-    // drift prepared the momentum sum, the one below for loads that stepped() writes); no
-    // other thread reads the clock or the flags it resets in between. Without a barrier here
-    // (the drift prepared, and stepped() writes nothing) the next step's opening kick may
-    // start before the master is done: it writes the other parity's `plain`, and the reference
-    // pairs have no displacements to fold.
+    // before the next step reads them (the grid's single, or computeAcceleration's); no other
+    // thread reads the clock or the flags it resets in between.
     const int k = s.k;
     const bool ok = badParticle_ == p_.size();
     if (ok) loads.steppedChunk(k, mine.begin, mine.end);
@@ -816,7 +809,7 @@ bool SolidSolver::endOfStep(RegionStep& s, SolidStepLoads& loads, const StepChun
         time_ += s.dt;
         ++steps_;
         if (ok) {
-            shared.plain[k & 1] = true; // for step k + 2: this step's drift has read it
+            plainState_ = true;
             shared.movedMid2[(k + 1) & 1] = 0.0;
             shared.movedEnd2[(k + 1) & 1] = 0.0;
             loads.stepped(k);
@@ -828,9 +821,6 @@ bool SolidSolver::endOfStep(RegionStep& s, SolidStepLoads& loads, const StepChun
     // This step's displacement slot, which the master above left alone: the same on every
     // thread.
     s.rebuild = !referencePairs() && (!s.verlet || !(*s.movedEnd2 <= s.moveLimit2));
-    if (ok && s.prepared && loads.steppedWrites()) {
-#pragma omp barrier
-    }
     // The check comes before the neighbour search sees a bad position; the grid is one
     // O(n) counting sort, and throws for a runaway particle (rethrown after the region).
     // Without a rebuild (the reference pairs) there is nothing to wait for here.
@@ -852,7 +842,7 @@ void SolidSolver::closingKick(const RegionStep& s, StepChunk& mine) {
     // so that the kick may change the velocities while other threads still sum),
     // 4. kick, check.
     const std::size_t n = p_.size();
-    computeAcceleration(s.rebuild, s.slot, mine.begin, mine.end, s.prepared);
+    computeAcceleration(s.rebuild, s.slot, mine.begin, mine.end);
     std::size_t first = n;
     if (fusesLatticeUpdates()) {
         latticeKick<false>(s.halfDt, s.externalForce, s.slot, mine.begin, mine.end);

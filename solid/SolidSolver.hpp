@@ -182,11 +182,7 @@ class SolidSolver {
     /// calls it, or one thread outside any. [mineBegin, mineEnd): the particles this thread's
     /// `omp for schedule(static)` loops over all particles get (the lattice's sums take them).
     /// `slot`: the lattice's velocity slot of the step (PlateLattice::setVelocity).
-    /// `prepared`: on the fused lattice path, the drift already wrote ρ and P at the step's end
-    /// (latticeAdvance), so the momentum sum follows the drift's barrier with no pass or barrier
-    /// of its own.
-    void computeAcceleration(bool rebuild, int slot, std::size_t mineBegin, std::size_t mineEnd,
-                             bool prepared = false);
+    void computeAcceleration(bool rebuild, int slot, std::size_t mineBegin, std::size_t mineEnd);
     /// The current-configuration list at `x` (grid_ built on x), and, for Verlet lists, where
     /// it was built. Work-shared, ends without a barrier.
     void buildList(std::span<const Vec> x);
@@ -216,9 +212,7 @@ class SolidSolver {
     void latticePrepare(std::size_t begin, std::size_t end);
     /// fusesLatticeUpdates(): advanceParticle for [begin, end) inside the lattice's loop over
     /// Ḟ_i and F_i at mid-step: L = Ḟ F⁻¹, ε̇ and Ω, σ by HookeJaumann::advance2d, and the
-    /// position (also into the lattice); then latticePrepare's ρ and P at the step's end, with
-    /// F^{n+1} = F^{n+½} + ½Δt Ḟ (positions are linear in the step: no sum of its own). Ends
-    /// without a barrier.
+    /// position (also into the lattice). Ends without a barrier.
     void latticeAdvance(Real dt, int slot, std::size_t begin, std::size_t end);
     /// accInternal_ for every particle (work-shared), one instantiation per option.
     template <MomentumForm Form, bool Artificial> void accelerationPass();
@@ -269,11 +263,6 @@ class SolidSolver {
     struct RegionShared {
         Real movedMid2[2] = {0.0, 0.0};
         Real movedEnd2[2] = {0.0, 0.0};
-        /// By step parity: every particle plainVelocityAndVolume() after step k's opening kick.
-        /// Two, so that the master may reset step k's for step k + 2 while another thread's
-        /// opening kick of step k + 1 already writes the other (no barrier between them on the
-        /// fused lattice path).
-        bool plain[2] = {true, true};
         double stamp = 0.0; ///< wall time at the last step's end
         int untimed = -1;   ///< the step not to time (the first ever), or −1
         int team = 1;
@@ -292,10 +281,7 @@ class SolidSolver {
         Real moveLimit2 = 0.0;              ///< the squared displacement that rebuilds them
         Real* movedMid2 = nullptr;          ///< this step's folded displacements (RegionShared)
         Real* movedEnd2 = nullptr;
-        bool rebuild = false;  ///< the lists are rebuilt at the step's end (set by endOfStep)
-        bool* plain = nullptr; ///< RegionShared::plain of this step
-        /// the drift wrote ρ and P at the step's end (latticeAdvance; set by drift)
-        bool prepared = false;
+        bool rebuild = false; ///< the lists are rebuilt at the step's end (set by endOfStep)
     };
     RegionStep regionStep(int k, Real dt, SolidStepLoads& loads, RegionShared& shared) const;
     /// 1. The opening kick of this thread's particles, the mid-step positions and volumes, then a
@@ -303,7 +289,7 @@ class SolidSolver {
     /// list that the mid-step positions outgrew.
     bool openingKick(const RegionStep& s, const StepChunk& mine);
     /// 2. The drift: the rates at mid-step and the update to the step's end, checked; a barrier.
-    void drift(RegionStep& s, const StepChunk& mine);
+    void drift(const RegionStep& s, const StepChunk& mine);
     /// 3. The hooks and the master's bookkeeping of a finished step, and the grid for a list
     /// rebuild; false when the step failed.
     bool endOfStep(RegionStep& s, SolidStepLoads& loads, const StepChunk& mine,
@@ -356,6 +342,7 @@ class SolidSolver {
     int probed_ = 1;
     double probeSeconds_ = 0.0;
     std::exception_ptr gridError_; ///< thrown by the grid inside the step's parallel region
+    bool plainState_ = true;       ///< every particle plainVelocityAndVolume() after the kick
 
     // Work buffers, sized once: no allocation per step.
     Field<Vec> accInternal_;    ///< momentum-equation acceleration without gravity and F/m

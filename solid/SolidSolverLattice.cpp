@@ -111,18 +111,10 @@ void SolidSolver::latticeAdvance(Real dt, int slot, std::size_t begin, std::size
     Vec* __restrict position = p_.position.data();
     const Vec* __restrict velocity = p_.velocity.data();
     const std::uint8_t* __restrict clamped = p_.clamped.data();
-    const Real* __restrict mass = p_.mass.data();
-    const Real* __restrict volume0 = refVolume_.data();
-    Real* __restrict density = p_.density.data();
     const HookeJaumann& hooke = hooke_;
     PlateLattice& lattice = lattice_;
-    const Real halfDt = 0.5 * dt;
-    // always_inline: the sink grew past GCC's inlining limit with the prepare's work, and a
-    // call per particle kept the loop from being vectorised (a step 30 % slower).
     lattice_.forEachGradient<true>(
-        true, slot, begin, end,
-        [ =, &hooke, &
-          lattice ](std::size_t i, const LatticeGradients& g) __attribute__((always_inline)) {
+        true, slot, begin, end, [=, &hooke, &lattice](std::size_t i, const LatticeGradients& g) {
             // L = Ḟ F⁻¹ at the mid-step state
             const Real inv = 1.0 / (g.f00 * g.f11 - g.f01 * g.f10);
             const Real i00 = g.f11 * inv, i01 = -g.f01 * inv, i10 = -g.f10 * inv, i11 = g.f00 * inv;
@@ -147,18 +139,6 @@ void SolidSolver::latticeAdvance(Real dt, int slot, std::size_t begin, std::size
             x[0] = x0;
             x[1] = x1;
             lattice.setPosition(i, x0, x1);
-            // latticePrepare at the step's end. x^{n+1} = x^{n+½} + ½Δt v^{n+½} for every
-            // particle (a clamped one has v = 0), so F^{n+1} = F^{n+½} + ½Δt Ḟ exactly, the
-            // sum over the same slots; it differs from latticePrepare's sum over x^{n+1} in
-            // round-off only, and saves that pass and the barrier before the momentum sum.
-            const Real f00 = g.f00 + halfDt * g.d00, f01 = g.f01 + halfDt * g.d01;
-            const Real f10 = g.f10 + halfDt * g.d10, f11 = g.f11 + halfDt * g.d11;
-            const Real J = f00 * f11 - f01 * f10;
-            const Real rho = mass[i] / (volume0[i] * J);
-            density[i] = rho;
-            lattice.setDensity(i, rho);
-            lattice.setStress(i, s(0, 0) * f11 - s(0, 1) * f01, s(0, 1) * f00 - s(0, 0) * f10,
-                              s(1, 0) * f11 - s(1, 1) * f01, s(1, 1) * f00 - s(1, 0) * f10);
         });
 }
 

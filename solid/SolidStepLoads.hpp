@@ -24,10 +24,6 @@ class SolidStepLoads {
     /// prepare force(k + 1), leaving force(k) as it is. Step k + 1 reads it after a barrier.
     /// Not called after a step the watchdog stopped.
     virtual void stepped(int k) { (void)k; }
-    /// Whether stepped(k) writes what step k + 1 reads, so that the region must wait for it
-    /// at a barrier. False lets the fused lattice path (SolidSolver::latticeAdvance) go from a
-    /// step's momentum sum to the next step's opening kick without one.
-    virtual bool steppedWrites() const { return true; }
     /// On every thread of the region at the same point, for the particles [begin, end) whose
     /// positions and kicks that thread computes (the chunks of all threads cover every particle
     /// once): what stepped(k) does, for those particles only, so that it needs no barrier.
@@ -44,7 +40,6 @@ class HeldForce final : public SolidStepLoads {
   public:
     explicit HeldForce(std::span<const Vec> force = {}) : force_(force) {}
     std::span<const Vec> force(int) const override { return force_; }
-    bool steppedWrites() const override { return false; }
 
   private:
     std::span<const Vec> force_;

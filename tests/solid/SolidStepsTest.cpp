@@ -35,32 +35,26 @@ Vec crossForce(const SolidParticles& s) {
 }
 
 // The hooks as SolidStepLoads asks: two buffers by parity, step k + 1's written by
-// steppedChunk (each thread its own particles but 0) and stepped (particle 0 only). Without
-// `crossing`, particle 0 has its own force too, written by steppedChunk, and stepped() writes
-// nothing (steppedWrites() false: the interface springs' pattern, which lets the fused lattice
-// path go on to the next step without a barrier).
+// steppedChunk (each thread its own particles but 0) and stepped (particle 0 only).
 class PullLoads final : public SolidStepLoads {
   public:
-    PullLoads(const SolidParticles& s, int count, bool crossing = true)
-        : s_(s), count_(count), crossing_(crossing) {
+    PullLoads(const SolidParticles& s, int count) : s_(s), count_(count) {
         for (Field<Vec>& b : buffer_)
             b.assign(s.size(), Vec::Zero());
-        for (std::size_t i = 0; i < s.size(); ++i)
+        for (std::size_t i = 1; i < s.size(); ++i)
             buffer_[0][i] = ownForce(s, i, 0);
-        if (crossing_) buffer_[0][0] = crossForce(s);
+        buffer_[0][0] = crossForce(s);
         chunkCalls_.assign(s.size(), 0);
     }
     std::span<const Vec> force(int k) const override { return buffer_[k & 1]; }
     void stepped(int k) override {
         order_.push_back(k);
-        if (crossing_ && k + 1 < count_) buffer_[(k + 1) & 1][0] = crossForce(s_);
+        if (k + 1 < count_) buffer_[(k + 1) & 1][0] = crossForce(s_);
     }
-    bool steppedWrites() const override { return crossing_; }
     void steppedChunk(int k, std::size_t begin, std::size_t end) override {
         for (std::size_t i = begin; i < end; ++i) {
             ++chunkCalls_[i];
-            if ((i > 0 || !crossing_) && k + 1 < count_)
-                buffer_[(k + 1) & 1][i] = ownForce(s_, i, k + 1);
+            if (i > 0 && k + 1 < count_) buffer_[(k + 1) & 1][i] = ownForce(s_, i, k + 1);
         }
     }
     const std::vector<int>& order() const { return order_; }
@@ -69,7 +63,6 @@ class PullLoads final : public SolidStepLoads {
   private:
     const SolidParticles& s_;
     int count_;
-    bool crossing_;
     Field<Vec> buffer_[2];
     std::vector<int> order_;
     std::vector<int> chunkCalls_;
@@ -85,7 +78,7 @@ SolidSolver swayingPlate(const SolidParameters& parameters) {
 // `count` steps one by one (the force computed between them from the same formulas), and in
 // one call of steps(): the same particles, bit for bit, on two threads.
 void expectStepsEqualSingleSteps(const SolidParameters& parameters, bool fusedLattice, int count,
-                                 SolidSolver::ThreadPolicy policy, bool crossing = true) {
+                                 SolidSolver::ThreadPolicy policy) {
     const int before = omp_get_max_threads();
     omp_set_num_threads(2);
     SolidSolver one = swayingPlate(parameters), region = swayingPlate(parameters);
@@ -96,12 +89,12 @@ void expectStepsEqualSingleSteps(const SolidParameters& parameters, bool fusedLa
     const std::size_t n = one.particles().size();
     Field<Vec> force(n);
     for (int k = 0; k < count; ++k) {
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t i = 1; i < n; ++i)
             force[i] = ownForce(one.particles(), i, k);
-        if (crossing) force[0] = crossForce(one.particles());
+        force[0] = crossForce(one.particles());
         one.step(dt, force);
     }
-    PullLoads loads(region.particles(), count, crossing);
+    PullLoads loads(region.particles(), count);
     region.steps(count, dt, loads);
     expectBitIdentical(one.particles(), region.particles());
     EXPECT_EQ(region.steps(), count);
@@ -127,13 +120,8 @@ SolidParameters latticeParameters() {
 
 TEST(SolidSteps, OneRegionGivesTheStepsOneByOneBitForBitOnTheLattice) {
     // The floe's and the gate's path: the lattice with the particle updates fused, three
-    // barriers a step (a force that stepped() writes) and the lattice's velocity slots
-    // alternating.
+    // barriers a step and the lattice's velocity slots alternating.
     expectStepsEqualSingleSteps(latticeParameters(), true, 40, SolidSolver::ThreadPolicy::Team);
-    // Forces of each thread's own particles only: two barriers a step, the next step's opening
-    // kick begun while the master still does the last step's bookkeeping.
-    expectStepsEqualSingleSteps(latticeParameters(), true, 40, SolidSolver::ThreadPolicy::Team,
-                                false);
     // The adaptive policy splits the steps into a region per run of one team size.
     expectStepsEqualSingleSteps(latticeParameters(), true, 300,
                                 SolidSolver::ThreadPolicy::Adaptive);
